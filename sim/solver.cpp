@@ -1,16 +1,20 @@
 #include "sim/solver.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fmt/format.h>
 
 namespace sim {
 
 template <int D>
 Solver<D>::Solver(Particles<D> particles, SolverSetup<D> setup, std::vector<std::unique_ptr<Term<D>>> terms,
                   std::unique_ptr<NeighborSearch<D>> search)
-    : p_(std::move(particles)), setup_(std::move(setup)), terms_(std::move(terms)), search_(std::move(search)) {
+    : p_(std::move(particles)),
+      setup_(std::move(setup)),
+      terms_(std::move(terms)),
+      search_(std::move(search)) {
   for (auto& t : terms_) t->allocate(p_);
   evaluate_forces();
   // Health references: E_0, and the bounding region (start box grown by escape_margin sizes on
@@ -72,16 +76,23 @@ void Solver<D>::evaluate_forces() {
     term_seconds_[q] += seconds_since(t0);
   }
   // Core: momentum with the total stress (Gray et al. 2001 eq. 2.7),
-  //   dv_i/dt = sum_j m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) . grad_i W_ij.
+  //   dv_i/dt = sum_j m_j (sigma_i B_i^T / rho_i^2 + sigma_j B_j^T / rho_j^2) . grad_i W_ij,
+  // B the kernel-gradient correction where the scene uses it (see terms/elasticity.hpp), else I.
+  // The per-particle factor is formed once, not once per pair.
+  const bool corrected = !p_.gradient_correction.empty();
+  scaled_stress_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
-    using MatD = Eigen::Matrix<double, D, D>;
-    const MatD si = p_.stress[i].template topLeftCorner<D, D>() / (p_.rho[i] * p_.rho[i]);
+    const MatD<D> s = p_.stress[i].template topLeftCorner<D, D>() / (p_.rho[i] * p_.rho[i]);
+    scaled_stress_[i] = corrected ? MatD<D>(s * p_.gradient_correction[i].transpose()) : s;
+  }
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+  for (std::size_t i = 0; i < n; ++i) {
+    const MatD<D>& si = scaled_stress_[i];
     Vec<D> acc = Vec<D>::Zero();
     for (std::uint32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
       const std::uint32_t j = pairs_.j[k];
-      const MatD sj = p_.stress[j].template topLeftCorner<D, D>() / (p_.rho[j] * p_.rho[j]);
-      acc += p_.mass[j] * ((si + sj) * pairs_.grad_w[k]);
+      acc += p_.mass[j] * ((si + scaled_stress_[j]) * pairs_.grad_w[k]);
     }
     p_.a[i] = acc;
   }
@@ -115,7 +126,8 @@ StepInfo Solver<D>::choose_time_step() const {
   };
   if (signal > 0) consider(setup_.time.cfl * h / signal, "cfl");
   if (amax > 0) consider(setup_.time.force_factor * std::sqrt(h / amax), "force");
-  StepContext<D> ctx{const_cast<Particles<D>&>(p_), pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0};
+  StepContext<D> ctx{
+      const_cast<Particles<D>&>(p_), pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0};
   for (const auto& t : terms_) {
     TimeStepLimit lim = t->time_step(ctx);
     consider(lim.dt, lim.criterion);
@@ -218,13 +230,14 @@ void Solver<D>::stop(const std::string& check, std::size_t i, const std::string&
   std::string where;
   if (has) {
     const Vec3 x = to3<D>(p_.x[i]);
-    where = fmt::format("particle id {} (body {}, at x = [{:.4g}, {:.4g}, {:.4g}] m)", id, p_.body[i], x.x(), x.y(), x.z());
+    where = fmt::format("particle id {} (body {}, at x = [{:.4g}, {:.4g}, {:.4g}] m)", id, p_.body[i], x.x(),
+                        x.y(), x.z());
   } else {
     where = "no single particle";
   }
   throw SolverError(check, id, quantity, time_, steps_,
-                    fmt::format("health check '{}' failed at t = {:.6e} s, step {}: {}: {}. Likely cause: {}", check,
-                                time_, steps_, where, quantity, cause));
+                    fmt::format("health check '{}' failed at t = {:.6e} s, step {}: {}: {}. Likely cause: {}",
+                                check, time_, steps_, where, quantity, cause));
 }
 
 template <int D>
@@ -242,35 +255,42 @@ void Solver<D>::check_time_step(const StepInfo& info) {
   double worst_value = -1;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const double v = info.limiter == "cfl" ? p_.sound_speed[i] + synchronized_velocity(i).norm()
-                     : by_damage          ? p_.damage_root_rate[i]
-                                          : p_.a[i].norm();
+                     : by_damage           ? p_.damage_root_rate[i]
+                                           : p_.a[i].norm();
     if (!(v <= worst_value)) worst = i, worst_value = v;  // NaN wins
   }
   const std::string quantity =
-      collapsed ? fmt::format("time step {:.3e} s from criterion '{}' is below health.dt_floor = {} of the first "
-                              "step's {:.3e} s",
-                              dt, info.limiter, setup_.health.dt_floor, dt0_)
+      collapsed ? fmt::format(
+                      "time step {:.3e} s from criterion '{}' is below health.dt_floor = {} of the first "
+                      "step's {:.3e} s",
+                      dt, info.limiter, setup_.health.dt_floor, dt0_)
                 : fmt::format("time step {} s from criterion '{}'", dt, info.limiter);
   const std::string cause =
       info.limiter == "cfl"
-          ? fmt::format("the signal speed grew (this particle: sound speed + |v| = {:.4g} m/s): the particle is being "
-                        "compressed beyond the EOS range or accelerated without bound (a stiffer EOS, e.g. "
-                        "eos = \"murnaghan\", or a lower time.cfl)",
-                        worst_value)
+          ? fmt::format(
+                "the signal speed grew (this particle: sound speed + |v| = {:.4g} m/s): the particle is "
+                "being "
+                "compressed beyond the EOS range or accelerated without bound (a stiffer EOS, e.g. "
+                "eos = \"murnaghan\", or a lower time.cfl)",
+                worst_value)
       : info.limiter == "force"
-          ? fmt::format("the acceleration grew without bound (this particle: |a| = {:.4g} m/s^2): particles "
-                        "interpenetrate or the tensile instability clumps them (time.cfl too large, or "
-                        "artificial_stress off)",
-                        worst_value)
+          ? fmt::format(
+                "the acceleration grew without bound (this particle: |a| = {:.4g} m/s^2): particles "
+                "interpenetrate or the tensile instability clumps them (time.cfl too large, or "
+                "artificial_stress off)",
+                worst_value)
       : by_damage
-          ? fmt::format("the damage growth rate is extreme (this particle: d(D^(1/q))/dt = {:.3g} 1/s, effective strain "
-                        "{:.3g} = {:.3g} x its threshold, D = {:.3g}); eq. 1's rate grows as eps^(m/3) without a "
-                        "crack-speed bound and damage.max_increment asks for ~1/max_increment steps per particle "
-                        "(damage.growth_law = \"benz_asphaug\" is bounded by the crack speed; a lower health.dt_floor "
-                        "lets the run continue if the dip is transient)",
-                        worst_value, p_.effective_strain[worst],
-                        p_.strain_threshold.empty() ? 0.0 : p_.effective_strain[worst] / p_.strain_threshold[worst],
-                        p_.damage[worst])
+          ? fmt::format(
+                "the damage growth rate is extreme (this particle: d(D^(1/q))/dt = {:.3g} 1/s, effective "
+                "strain "
+                "{:.3g} = {:.3g} x its threshold, D = {:.3g}); eq. 1's rate grows as eps^(m/3) without a "
+                "crack-speed bound and damage.max_increment asks for ~1/max_increment steps per particle "
+                "(damage.growth_law = \"benz_asphaug\" is bounded by the crack speed; a lower "
+                "health.dt_floor "
+                "lets the run continue if the dip is transient)",
+                worst_value, p_.effective_strain[worst],
+                p_.strain_threshold.empty() ? 0.0 : p_.effective_strain[worst] / p_.strain_threshold[worst],
+                p_.damage[worst])
           : "a time-step criterion collapsed; the state is probably already unstable";
   stop("dt_floor", worst, quantity, cause);
 }
@@ -280,23 +300,31 @@ void Solver<D>::check_health() const {
   // Cheap: one pass over the integrated fields; stops before NaN reaches any output.
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const char* bad = nullptr;
-    if (!p_.x[i].allFinite()) bad = "position";
-    else if (!p_.v[i].allFinite()) bad = "velocity";
-    else if (!p_.a[i].allFinite()) bad = "acceleration";
-    else if (!std::isfinite(p_.rho[i]) || p_.rho[i] <= 0) bad = "density";
-    else if (!p_.stress[i].allFinite()) bad = "stress";
+    if (!p_.x[i].allFinite())
+      bad = "position";
+    else if (!p_.v[i].allFinite())
+      bad = "velocity";
+    else if (!p_.a[i].allFinite())
+      bad = "acceleration";
+    else if (!std::isfinite(p_.rho[i]) || p_.rho[i] <= 0)
+      bad = "density";
+    else if (!p_.stress[i].allFinite())
+      bad = "stress";
     if (bad) {
       const double ratio = p_.rho[i] / setup_.materials[p_.material[i]].rho0;
       const std::string cause =
           std::isfinite(p_.rho[i]) && p_.rho[i] <= 0
-              ? fmt::format("the continuity equation drove the density through zero (now {:.3g} of the reference): the "
-                            "particle expands faster than one step resolves, e.g. material released from a strong "
-                            "compression that the EOS does not resist (linear EOS at high speed: use eos = "
-                            "\"murnaghan\"), or a time step too large for the state (time.cfl = {})",
-                            ratio, setup_.time.cfl)
-              : fmt::format("the time step is too large for the state (time.cfl = {}) or the material state left the "
-                            "EOS range (density {:.4g} of the reference)",
-                            setup_.time.cfl, ratio);
+              ? fmt::format(
+                    "the continuity equation drove the density through zero (now {:.3g} of the reference): "
+                    "the "
+                    "particle expands faster than one step resolves, e.g. material released from a strong "
+                    "compression that the EOS does not resist (linear EOS at high speed: use eos = "
+                    "\"murnaghan\"), or a time step too large for the state (time.cfl = {})",
+                    ratio, setup_.time.cfl)
+              : fmt::format(
+                    "the time step is too large for the state (time.cfl = {}) or the material state left the "
+                    "EOS range (density {:.4g} of the reference)",
+                    setup_.time.cfl, ratio);
       stop("non_finite", i, fmt::format("non-finite or non-positive {}", bad), cause);
     }
     for (int a = 0; a < D; ++a)
@@ -305,13 +333,17 @@ void Solver<D>::check_health() const {
              fmt::format("position outside the bounding region (start box grown by domain.escape_margin = {} "
                          "body sizes), speed {:.4g} m/s",
                          setup_.escape_margin, p_.v[i].norm()),
-             "the particle was ejected by a force spike (a contact or pair force the time step does not resolve: "
-             "lower time.cfl, raise plate.stiffness_factor) or the body shattered into free-flying debris over a "
+             "the particle was ejected by a force spike (a contact or pair force the time step does not "
+             "resolve: "
+             "lower time.cfl, raise plate.stiffness_factor) or the body shattered into free-flying debris "
+             "over a "
              "long run (raise domain.escape_margin)");
   }
-  StepContext<D> ctx{const_cast<Particles<D>&>(p_), pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, last_dt_};
+  StepContext<D> ctx{
+      const_cast<Particles<D>&>(p_), pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, last_dt_};
   for (const auto& t : terms_)
-    if (auto issue = t->health(ctx, setup_.health)) stop(issue->check, issue->index, issue->quantity, issue->cause);
+    if (auto issue = t->health(ctx, setup_.health))
+      stop(issue->check, issue->index, issue->quantity, issue->cause);
   // Energy growth: the scheme only dissipates (artificial viscosity), so E - E_0 - W_external must not grow.
   if (e0_ > 0) {
     const double growth = (energies().total() - e0_ - external_work()) / e0_;
@@ -323,9 +355,10 @@ void Solver<D>::check_health() const {
         if (v > worst_v) worst = i, worst_v = v;
       }
       stop("energy_growth", worst,
-           fmt::format("total energy grew by {:.3g} of E_0 net of external work (bound health.energy_growth = {}); "
-                       "fastest particle named, speed {:.4g} m/s",
-                       growth, setup_.health.energy_growth, worst_v),
+           fmt::format(
+               "total energy grew by {:.3g} of E_0 net of external work (bound health.energy_growth = {}); "
+               "fastest particle named, speed {:.4g} m/s",
+               growth, setup_.health.energy_growth, worst_v),
            "a numerical instability feeds energy in: the time step is too large (time.cfl), the tensile "
            "instability (artificial_stress off or too weak), or the contact spring is under-resolved");
     }
@@ -354,7 +387,8 @@ Energies Solver<D>::energies() const {
     // Volumetric part from the EOS (exact for the Murnaghan stiffening; p^2/(2K) would count 4x too
     // much at 5 km/s), deviatoric part S:S/(4G).
     e.elastic += p_.mass[i] * m.volumetric_energy(pc);
-    if (m.shear > 0) e.elastic += p_.mass[i] / p_.rho[i] * (dev.array() * dev.array()).sum() / (4.0 * m.shear);
+    if (m.shear > 0)
+      e.elastic += p_.mass[i] / p_.rho[i] * (dev.array() * dev.array()).sum() / (4.0 * m.shear);
   }
   return e;
 }

@@ -22,12 +22,13 @@ struct SolverSetup {
   TimeConfig time;
   PeriodicBox<D> box;
   HealthConfig health;
-  double escape_margin = 10.0;  ///< DomainConfig::escape_margin: bounding region = start box grown by this many sizes
+  double escape_margin =
+      10.0;  ///< DomainConfig::escape_margin: bounding region = start box grown by this many sizes
 };
 
 struct StepInfo {
   double dt = 0;
-  std::string limiter;     ///< the criterion that set dt
+  std::string limiter;      ///< the criterion that set dt
   double criterion_dt = 0;  ///< dt the criteria allowed, before clipping to a frame or end time
 };
 
@@ -37,10 +38,14 @@ struct StepInfo {
 /// likely cause. The solver state at the throw is the bad one: restore_last_good() rolls it back.
 struct SolverError : std::runtime_error {
   explicit SolverError(const std::string& message) : std::runtime_error(message) {}
-  SolverError(std::string check_, std::int64_t particle_, std::string quantity_, double time_, std::int64_t step_,
-              const std::string& message)
-      : std::runtime_error(message), check(std::move(check_)), particle(particle_), quantity(std::move(quantity_)),
-        time(time_), step(step_) {}
+  SolverError(std::string check_, std::int64_t particle_, std::string quantity_, double time_,
+              std::int64_t step_, const std::string& message)
+      : std::runtime_error(message),
+        check(std::move(check_)),
+        particle(particle_),
+        quantity(std::move(quantity_)),
+        time(time_),
+        step(step_) {}
   std::string check = "other";
   std::int64_t particle = -1;
   std::string quantity;
@@ -111,6 +116,7 @@ class Solver {
   std::vector<std::unique_ptr<Term<D>>> terms_;
   std::unique_ptr<NeighborSearch<D>> search_;
   NeighborList<D> pairs_;
+  std::vector<MatD<D>> scaled_stress_;  ///< sigma_i B_i^T / rho_i^2 of the momentum sweep (scratch)
   double time_ = 0;
   double last_dt_ = 0;  ///< previous step; v holds v_{n-1/2} = v_n - last_dt/2 a_n
   std::int64_t steps_ = 0;
@@ -125,7 +131,8 @@ class Solver {
   /// The fields a step changes (not ids, masses or flaw lists, which never change).
   struct Saved {
     std::vector<Vec<D>> x, v, a;
-    std::vector<double> rho, drho, pressure, sound_speed, damage, damage_root, damage_root_rate, effective_strain;
+    std::vector<double> rho, drho, pressure, sound_speed, damage, damage_root, damage_root_rate,
+        effective_strain;
     std::vector<Mat3> stress, S, dS, R;
     double time = 0, last_dt = 0;
     std::int64_t steps = 0;

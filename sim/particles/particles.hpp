@@ -17,28 +17,31 @@ struct Particles {
 
   // Identity and bookkeeping.
   std::vector<std::int64_t> id;
-  std::vector<int> body;       ///< index of the scene body the particle came from
-  std::vector<int> material;   ///< index into the scene's material list
+  std::vector<int> body;              ///< index of the scene body the particle came from
+  std::vector<int> material;          ///< index into the scene's material list
   std::vector<std::uint8_t> clamped;  ///< 1: position and velocity held fixed
 
   // Kinematics (always).
   std::vector<V> x, v, a;
-  std::vector<double> mass;     ///< kg in 3D, kg per metre of depth in 2D
-  std::vector<double> rho, drho;  ///< density and its rate
-  std::vector<double> pressure;   ///< from the equation of state
+  std::vector<double> mass;         ///< kg in 3D, kg per metre of depth in 2D
+  std::vector<double> rho, drho;    ///< density and its rate
+  std::vector<double> pressure;     ///< from the equation of state
   std::vector<double> sound_speed;  ///< EOS sound speed sqrt(dp/drho)
-  std::vector<Mat3> stress;       ///< total stress carried (after damage), used by momentum
+  std::vector<Mat3> stress;         ///< total stress carried (after damage), used by momentum
 
   // Optional: deviatoric stress and rate ("elasticity").
   std::vector<Mat3> S, dS;
+  // Optional: kernel-gradient correction B_i, recomputed at every force evaluation ("corrected"
+  // velocity gradient). Continuity, stress rate and momentum all use grad W corrected by it.
+  std::vector<MatD<D>> gradient_correction;
   // Optional: artificial stress tensor ("artificial_stress").
   std::vector<Mat3> R;
   // Optional: damage ("damage"). We integrate D^(1/3) (eq. 1 of the paper) or D^(1/d) (Benz & Asphaug).
   std::vector<double> damage, damage_root, damage_root_rate;  // damage_root = D^(1/q), q from the growth law
-  std::vector<double> strain_threshold;     ///< activation strain eps_min per particle
-  std::vector<std::uint32_t> flaw_begin;    ///< CSR offsets into flaw_strain (weibull mode)
-  std::vector<double> flaw_strain;          ///< sorted flaw activation strains (weibull mode)
-  std::vector<double> effective_strain;     ///< eq. 3 effective tensile strain
+  std::vector<double> strain_threshold;                       ///< activation strain eps_min per particle
+  std::vector<std::uint32_t> flaw_begin;                      ///< CSR offsets into flaw_strain (weibull mode)
+  std::vector<double> flaw_strain;       ///< sorted flaw activation strains (weibull mode)
+  std::vector<double> effective_strain;  ///< eq. 3 effective tensile strain
 
   std::size_t size() const { return x.size(); }
 
@@ -61,10 +64,13 @@ struct Particles {
 
   /// Bytes held by all arrays (for the memory report and the "left-out term costs nothing" test).
   std::size_t bytes() const {
-    auto b = [](const auto& vec) { return vec.capacity() * sizeof(typename std::decay_t<decltype(vec)>::value_type); };
+    auto b = [](const auto& vec) {
+      return vec.capacity() * sizeof(typename std::decay_t<decltype(vec)>::value_type);
+    };
     return b(id) + b(body) + b(material) + b(clamped) + b(x) + b(v) + b(a) + b(mass) + b(rho) + b(drho) +
-           b(pressure) + b(sound_speed) + b(stress) + b(S) + b(dS) + b(R) + b(damage) + b(damage_root) +
-           b(damage_root_rate) + b(strain_threshold) + b(flaw_begin) + b(flaw_strain) + b(effective_strain);
+           b(pressure) + b(sound_speed) + b(stress) + b(S) + b(dS) + b(gradient_correction) + b(R) +
+           b(damage) + b(damage_root) + b(damage_root_rate) + b(strain_threshold) + b(flaw_begin) +
+           b(flaw_strain) + b(effective_strain);
   }
 };
 

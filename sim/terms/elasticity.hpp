@@ -1,13 +1,16 @@
 #pragma once
 // Hypoelastic Hooke's law with the Jaumann rate (Gray et al. 2001 eq. 2.10):
 //   dS/dt = 2G (eps_dot - tr(eps_dot)/3 I) + S Omega^T + Omega S,
-// eps_dot and Omega the symmetric and antisymmetric parts of the SPH velocity gradient
-//   (grad v)_i = sum_j (m_j / rho_j) (v_j - v_i) (x) grad_i W_ij.
+// eps_dot and Omega the symmetric and antisymmetric parts of the SPH velocity gradient (Gray eq. 2.11)
+//   (grad v)_i = (1/rho_i) sum_j m_j (v_j - v_i) (x) grad_i W_ij.
 // S is 3x3: in plane strain eps_dot_zz = 0 yet S_zz evolves through the trace term.
-// Optional kernel-gradient correction (Bonet & Lok 1999; Randles & Libersky 1996): multiply grad W by
-//   B_i = (sum_j V_j (x_j - x_i) (x) grad_i W_ij)^-1, which makes grad v exact for linear velocity fields
-// (rigid rotation gives no strain rate even at free surfaces). It enters the stress rate only, so the
-// momentum equation stays pairwise antisymmetric and conserves momentum exactly.
+// Optional kernel-gradient correction (Bonet & Lok 1999; Randles & Libersky 1996): grad_i W_ij becomes
+// B_i^T grad_i W_ij with B_i = ((1/rho_i) sum_j m_j (x_j - x_i) (x) grad_i W_ij)^-1, which makes grad v
+// exact for linear velocity fields (rigid rotation gives no strain rate even at free surfaces).
+// Energy consistency needs the same corrected gradient in the continuity equation and, as its
+// adjoint, in the momentum equation (sigma_i B_i^T / rho_i^2 + sigma_j B_j^T / rho_j^2): this term
+// computes B_i at each force evaluation and the other two read it. The momentum pair stays
+// antisymmetric, so linear momentum is still conserved exactly.
 #include "sim/terms/term.hpp"
 
 namespace sim {
@@ -16,8 +19,44 @@ namespace sim {
 inline Mat3 jaumann_stress_rate(const Mat3& S, const Mat3& L, double shear_modulus) {
   const Mat3 eps_dot = 0.5 * (L + L.transpose());
   const Mat3 omega = 0.5 * (L - L.transpose());
-  return 2.0 * shear_modulus * (eps_dot - Mat3::Identity() * (eps_dot.trace() / 3.0)) + S * omega.transpose() +
-         omega * S;
+  return 2.0 * shear_modulus * (eps_dot - Mat3::Identity() * (eps_dot.trace() / 3.0)) +
+         S * omega.transpose() + omega * S;
+}
+
+/// Where B_i stays the identity (any B field keeps the scheme energy-consistent, as long as the
+/// three equations share it):
+/// - the moment matrix's smallest singular value is below this: a collinear or one-sided
+///   neighbourhood (splash, a fragment of a few particles). On a lattice (h = 1.5 dx) it is 1.0
+///   inside, 0.50 at a straight free edge, 0.34 in a two-row strip, 0.25 at a square corner.
+inline constexpr double kMinCorrectionSingularValue = 0.2;
+/// - the particle is fully cracked: its neighbourhood spans an open crack, across which the field
+///   is not linear. Correcting there fed energy into the debris of the paper disc late in the run
+///   (+22 % E_0 in one step at 0.96 ms), and not correcting there removed it.
+inline constexpr double kMaxCorrectedDamage = 0.99;
+
+/// Smallest singular value of a D x D matrix (closed form in 2D).
+template <int D>
+double smallest_singular_value(const MatD<D>& m) {
+  if constexpr (D == 2) {
+    const double f2 = m.squaredNorm(), det = m.determinant();
+    return std::sqrt(std::max(0.0, 0.5 * (f2 - std::sqrt(std::max(0.0, f2 * f2 - 4 * det * det)))));
+  } else {
+    return Eigen::JacobiSVD<MatD<D>>(m).singularValues()[D - 1];
+  }
+}
+
+/// B_i of particle i on the current pairs (the identity where the rules above say so).
+template <int D>
+MatD<D> gradient_correction(const Particles<D>& p, const NeighborList<D>& nl, std::size_t i) {
+  const std::uint32_t begin = nl.offset[i], end = nl.offset[i + 1];
+  if (end - begin <= static_cast<std::uint32_t>(2 * D)) return MatD<D>::Identity();
+  if (!p.damage.empty() && p.damage[i] > kMaxCorrectedDamage) return MatD<D>::Identity();
+  MatD<D> moment = MatD<D>::Zero();
+  for (std::uint32_t k = begin; k < end; ++k)
+    moment.noalias() -= p.mass[nl.j[k]] * nl.dx[k] * nl.grad_w[k].transpose();
+  moment /= p.rho[i];
+  if (smallest_singular_value(moment) < kMinCorrectionSingularValue) return MatD<D>::Identity();
+  return moment.inverse();
 }
 
 template <int D>
@@ -29,24 +68,28 @@ class Elasticity final : public Term<D> {
     p.S.assign(p.size(), Mat3::Zero());
     p.dS.assign(p.size(), Mat3::Zero());
   }
+  void prepare(StepContext<D>& c) override {
+    if (!corrected_) return;
+    auto& p = c.p;
+    const auto& nl = c.pairs;
+    const std::size_t n = p.size();
+    p.gradient_correction.resize(n);
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+    for (std::size_t i = 0; i < n; ++i) p.gradient_correction[i] = gradient_correction(p, nl, i);
+  }
   void rates(StepContext<D>& c) override {
     auto& p = c.p;
     const auto& nl = c.pairs;
     const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) {
-      using MatD = Eigen::Matrix<double, D, D>;
-      MatD grad = MatD::Zero(), moment = MatD::Zero();
+      MatD<D> grad = MatD<D>::Zero();
       for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
         const std::uint32_t j = nl.j[k];
-        const double vol = p.mass[j] / p.rho[j];
-        grad.noalias() += vol * (p.v[j] - p.v[i]) * nl.grad_w[k].transpose();
-        if (corrected_) moment.noalias() -= vol * nl.dx[k] * nl.grad_w[k].transpose();
+        grad.noalias() += p.mass[j] * (p.v[j] - p.v[i]) * nl.grad_w[k].transpose();
       }
-      // Correct only where the moment matrix is well conditioned (not for nearly isolated particles).
-      if (corrected_ && nl.offset[i + 1] - nl.offset[i] > static_cast<std::uint32_t>(2 * D)) {
-        if (std::abs(moment.determinant()) > 1e-3) grad = grad * moment.inverse();
-      }
+      grad /= p.rho[i];
+      if (corrected_) grad = grad * p.gradient_correction[i];
       Mat3 L = Mat3::Zero();
       L.template topLeftCorner<D, D>() = grad;
       p.dS[i] = jaumann_stress_rate(p.S[i], L, c.materials[p.material[i]].shear);
