@@ -45,6 +45,8 @@ void install_stop_handlers() {
 
 struct RunArgs {
   std::string scene;
+  std::string resume;
+  double checkpoint_every = 300;
   std::string out_dir;
   std::vector<std::string> overrides;
   bool quiet = false;
@@ -54,29 +56,40 @@ void print_progress(const sim::RunProgress& p) {
   const double frac = p.end > 0 ? std::min(1.0, p.time / p.end) : 1.0;
   const double eta = frac > 0 ? p.wall_seconds * (1 - frac) / frac : 0;
   const int width = 30, fill = static_cast<int>(frac * width);
-  std::fprintf(stderr, "\r[%s%s] %5.1f%%  t = %.4g ms  step %lld  ETA %.1f s   ", std::string(fill, '=').c_str(),
-               std::string(width - fill, ' ').c_str(), 100 * frac, p.time * 1e3, static_cast<long long>(p.steps),
-               eta);
+  std::fprintf(stderr, "\r[%s%s] %5.1f%%  t = %.4g ms  step %lld  ETA %.1f s   ",
+               std::string(fill, '=').c_str(), std::string(width - fill, ' ').c_str(), 100 * frac,
+               p.time * 1e3, static_cast<long long>(p.steps), eta);
   std::fflush(stderr);
 }
 
 int run_command(const RunArgs& a) {
-  sim::Scene scene;
-  try {
-    auto overrides = a.overrides;
-    if (!a.out_dir.empty()) overrides.push_back("output.dir=" + toml_string(a.out_dir));
-    scene = sim::load_scene(a.scene, overrides);
-  } catch (const sim::SceneError& e) {
-    std::cerr << "sphfrac run: bad scene: " << e.what() << "\n";
+  if (a.scene.empty() == a.resume.empty()) {
+    std::cerr << "sphfrac run: give either a SCENE or --resume RUN.h5\n";
     return 2;
   }
+  sim::Scene scene;
+  if (!a.resume.empty()) {
+    scene.source = a.resume;
+  } else
+    try {
+      auto overrides = a.overrides;
+      if (!a.out_dir.empty()) overrides.push_back("output.dir=" + toml_string(a.out_dir));
+      scene = sim::load_scene(a.scene, overrides);
+    } catch (const sim::SceneError& e) {
+      std::cerr << "sphfrac run: bad scene: " << e.what() << "\n";
+      return 2;
+    }
   sim::RunOptions opt;
+  opt.checkpoint_every = a.checkpoint_every;
   install_stop_handlers();
   opt.stop_requested = [] { return g_stop_signal != 0; };
   const bool tty = isatty(fileno(stderr));
   if (tty && !a.quiet) opt.on_progress = print_progress;
   try {
-    const sim::RunSummary s = sim::run_scene(scene, opt);
+    const sim::RunSummary s = a.resume.empty() ? sim::run_scene(scene, opt) : sim::resume_run(a.resume, opt);
+    if (s.resumed_from)
+      std::cout << fmt::format("{}: resumed from its restart data at t = {:.4g} ms\n", a.resume,
+                               *s.resumed_from * 1e3);
     if (tty && !a.quiet) std::fprintf(stderr, "\n");
     std::cout << fmt::format(
         "{}: {} particles, {} steps to t = {:.4g} ms in {:.2f} s wall ({:.3g} particle-steps/s)\n"
@@ -94,16 +107,20 @@ int run_command(const RunArgs& a) {
     if (!parts.empty()) parts.pop_back();
     std::cout << "  wall time by part:" << parts << " (the rest: output and diagnostics)\n";
     if (s.first_contact)
-      std::cout << fmt::format("  first plate contact at t = {:.4g} ms; max penetration {:.3g} of the spacing\n",
-                               *s.first_contact * 1e3, s.max_penetration / scene.spacing);
+      std::cout << fmt::format(
+          "  first plate contact at t = {:.4g} ms; max penetration {:.3g} of the spacing\n",
+          *s.first_contact * 1e3, s.max_penetration / s.spacing);
     std::cout << "  output: " << s.h5.string() << " (" << s.frames << " frames), " << s.xdmf.string() << "\n";
     if (s.interrupted) {
       const int sig = g_stop_signal;
       std::cerr << fmt::format(
           "sphfrac run: stopped by {} at t = {:.4g} ms of {:.4g} ms; {} is complete up to there\n",
-          sig == SIGINT ? "SIGINT" : "SIGTERM", s.physical_time * 1e3, scene.time.end * 1e3, s.h5.string());
+          sig == SIGINT ? "SIGINT" : "SIGTERM", s.physical_time * 1e3, s.end_time * 1e3, s.h5.string());
       return 128 + sig;
     }
+  } catch (const sim::io::RestartError& e) {
+    std::cerr << "\nsphfrac run: " << e.what() << "\n";
+    return 2;
   } catch (const sim::io::OutputError& e) {
     std::cerr << "\nsphfrac run: output error: " << e.what() << "\n";
     return 2;
@@ -123,10 +140,19 @@ int run_command(const RunArgs& a) {
 void register_run(CLI::App& app, ExitCode& code) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run a scene (TOML) and write RUN.h5 + RUN.xdmf");
-  cmd->add_option("scene", args->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scene", args->scene, "Scene file (TOML)")->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->out_dir, "Output folder (overrides output.dir)");
   cmd->add_option("--set", args->overrides, "Override a scene key: key=value (repeatable)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
+  cmd->add_option(
+         "--resume", args->resume,
+         "Continue the run RUN.h5 from its restart data RUN.restart.h5 (same final state, bit for bit)")
+      ->excludes("--set")
+      ->excludes("--output");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every,
+                  "Write restart data at the start and every this many wall seconds (0: every step; "
+                  "negative: only when stopped by SIGINT/SIGTERM)")
+      ->capture_default_str();
   cmd->callback([args, &code]() { code = run_command(*args); });
 }
 

@@ -7,7 +7,9 @@
 
 #include "sim/build.hpp"
 #include "sim/io/frame_builder.hpp"
+#include "sim/io/restart_file.hpp"
 #include "sim/io/run_writer.hpp"
+#include "sim/scene/scene_toml.hpp"
 #include "sim/terms/plate_contact.hpp"
 
 #ifndef SPHFRAC_GIT_COMMIT
@@ -29,7 +31,8 @@ double value_of(const io::TimeSeriesRow& row, const std::string& key) {
 // One step; on a health stop roll back to the last good state and call `write_last` (final
 // frame, close), then rethrow or, with RunOptions::return_on_stop, record the stop and return false.
 template <int D, class WriteLast>
-bool step_or_stop(Solver<D>& solver, StepInfo& last, RunSummary& s, const RunOptions& opt, WriteLast&& write_last) {
+bool step_or_stop(Solver<D>& solver, StepInfo& last, RunSummary& s, const RunOptions& opt,
+                  WriteLast&& write_last) {
   try {
     last = solver.step();
     return true;
@@ -43,18 +46,27 @@ bool step_or_stop(Solver<D>& solver, StepInfo& last, RunSummary& s, const RunOpt
 }
 
 template <int D>
-RunSummary run(const Scene& scene, const RunOptions& opt) {
+RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState* resume) {
   using clock = std::chrono::steady_clock;
   const auto wall0 = clock::now();
-  auto solver = build_solver<D>(scene);
-  const auto* plate = dynamic_cast<const PlateContact<D>*>(solver->term("plate_contact"));
-
   const std::string stem =
       scene.output.name.empty() ? std::filesystem::path(scene.source).stem().string() : scene.output.name;
+  const std::filesystem::path h5 = std::filesystem::path(scene.output.dir) / (stem + ".h5");
+  auto solver = build_solver<D>(scene);
+  if (resume) {
+    try {
+      solver->load_state(*resume);
+    } catch (const std::exception& e) {
+      throw io::RestartError(io::restart_path(h5), std::string("does not fit the scene: ") + e.what());
+    }
+  }
+  const auto* plate = dynamic_cast<const PlateContact<D>*>(solver->term("plate_contact"));
+
   std::filesystem::create_directories(scene.output.dir);
-  io::RunInfo info{scene.toml_text, scene.source, D, scene.spacing, solver->setup().kernel.h, scene.seed,
-                   version_string(), solver->limiter_names()};
-  io::RunWriter writer(std::filesystem::path(scene.output.dir) / (stem + ".h5"), info);
+  io::RunInfo info{
+      scene.toml_text,  scene.source,           D, scene.spacing, solver->setup().kernel.h, scene.seed,
+      version_string(), solver->limiter_names()};
+  io::RunWriter writer = resume ? io::RunWriter::reopen(h5) : io::RunWriter(h5, info);
 
   // Frame schedule: start, every `every`, end; `times` count from first contact when a plate is on.
   std::set<double> targets{scene.time.end};
@@ -71,7 +83,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt) {
 
   RunSummary s;
   s.particles = solver->particles().size();
-  s.initial_energy = solver->energies().total();
+  s.initial_energy = solver->initial_energy();
   s.min_dt = std::numeric_limits<double>::infinity();
   StepInfo last{0, "none"};
   auto write_row = [&]() {
@@ -85,8 +97,40 @@ RunSummary run(const Scene& scene, const RunOptions& opt) {
     ++s.frames;
     last_frame_time = solver->time();
   };
-  write_row();
-  write_frame();
+  // Restart data: the solver's state and this loop's own (frames written, step statistics).
+  auto last_checkpoint = clock::now();
+  auto checkpoint = [&]() {
+    writer.flush();  // the rows and frames so far are in the file the restart data copies
+    io::RestartState st;
+    solver->save_state(st);
+    st.scalars["run.frames"] = s.frames;
+    st.scalars["run.last_frame_time"] = last_frame_time;
+    st.scalars["run.min_dt"] = s.min_dt;
+    st.strings["run.min_dt_limiter"] = s.min_dt_limiter;
+    for (const auto& [name, n] : s.limiter_steps)
+      st.scalars["run.limiter_steps." + name] = static_cast<double>(n);
+    io::write_restart(h5, st);
+    last_checkpoint = clock::now();
+  };
+  if (resume) {
+    s.resumed_from = solver->time();
+    try {
+      s.frames = static_cast<int>(resume->scalars.at("run.frames"));
+      last_frame_time = resume->scalars.at("run.last_frame_time");
+      s.min_dt = resume->scalars.at("run.min_dt");
+      s.min_dt_limiter = resume->strings.at("run.min_dt_limiter");
+    } catch (const std::out_of_range&) {
+      throw io::RestartError(io::restart_path(h5), "the run loop's values (run.*) are missing");
+    }
+    const std::string prefix = "run.limiter_steps.";
+    for (const auto& [key, n] : resume->scalars)
+      if (key.rfind(prefix, 0) == 0)
+        s.limiter_steps[key.substr(prefix.size())] = static_cast<std::int64_t>(n);
+  } else {
+    write_row();
+    write_frame();
+    if (opt.checkpoint_every >= 0) checkpoint();
+  }
   auto last_report = clock::now();
   while (solver->time() < scene.time.end * (1 - 1e-12)) {
     if (!contact_times_added && plate && plate->first_contact()) add_contact_times(*plate->first_contact());
@@ -98,7 +142,8 @@ RunSummary run(const Scene& scene, const RunOptions& opt) {
         }))
       break;
     ++s.limiter_steps[last.limiter];
-    if (last.criterion_dt < s.min_dt) {  // what the criteria allowed: a step clipped to a frame time says nothing
+    if (last.criterion_dt <
+        s.min_dt) {  // what the criteria allowed: a step clipped to a frame time says nothing
       s.min_dt = last.criterion_dt;
       s.min_dt_limiter = last.limiter;
     }
@@ -109,24 +154,34 @@ RunSummary run(const Scene& scene, const RunOptions& opt) {
     if (opt.stop_requested && opt.stop_requested()) {  // asked to stop: end with the state reached
       if (!row_due) write_row();
       if (!at_target) write_frame();
+      checkpoint();  // always: an interrupted run can be resumed
       s.interrupted = true;
       break;
     }
-    if (opt.on_progress && std::chrono::duration<double>(clock::now() - last_report).count() > opt.progress_interval) {
+    if (opt.checkpoint_every >= 0 &&
+        std::chrono::duration<double>(clock::now() - last_checkpoint).count() >= opt.checkpoint_every)
+      checkpoint();
+    if (opt.on_progress &&
+        std::chrono::duration<double>(clock::now() - last_report).count() > opt.progress_interval) {
       last_report = clock::now();
       opt.on_progress({solver->time(), scene.time.end, solver->steps(),
                        std::chrono::duration<double>(clock::now() - wall0).count()});
     }
   }
   if (!s.stopped) writer.close();
+  if (!s.stopped && !s.interrupted)
+    std::filesystem::remove(io::restart_path(h5));  // complete: nothing to resume
   const auto final_row = solver->diagnostics(last);
   s.h5 = writer.h5_path();
   s.xdmf = writer.xdmf_path();
   s.steps = solver->steps();
   s.physical_time = solver->time();
+  s.end_time = scene.time.end;
+  s.spacing = scene.spacing;
   s.final_energy = solver->energies().total();
   s.contact_work = value_of(final_row, "contact_work");
-  s.energy_drift = s.initial_energy > 0 ? (s.final_energy - s.initial_energy - s.contact_work) / s.initial_energy : 0;
+  s.energy_drift =
+      s.initial_energy > 0 ? (s.final_energy - s.initial_energy - s.contact_work) / s.initial_energy : 0;
   s.max_penetration = plate ? plate->max_overlap() : 0.0;
   if (plate) s.first_contact = plate->first_contact();
   s.time_by_part = solver->time_by_part();
@@ -138,7 +193,22 @@ RunSummary run(const Scene& scene, const RunOptions& opt) {
 }  // namespace
 
 RunSummary run_scene(const Scene& scene, const RunOptions& options) {
-  return scene.dimension == 3 ? run<3>(scene, options) : run<2>(scene, options);
+  return scene.dimension == 3 ? run<3>(scene, options, nullptr) : run<2>(scene, options, nullptr);
+}
+
+RunSummary resume_run(const std::filesystem::path& run_h5, const RunOptions& options) {
+  const io::RestartState state = io::read_restart(run_h5);
+  Scene scene;
+  try {
+    // The resolved scene the run started with; the output stays where the run file is now.
+    scene = parse_scene(state.strings.at("scene_toml"), state.strings.at("scene_file"));
+  } catch (const SceneError& e) {
+    throw io::RestartError(io::restart_path(run_h5), std::string("its scene no longer parses: ") + e.what());
+  }
+  scene.output.dir = run_h5.parent_path().empty() ? "." : run_h5.parent_path().string();
+  scene.output.name = run_h5.stem().string();
+  io::restore_run_file(run_h5);
+  return scene.dimension == 3 ? run<3>(scene, options, &state) : run<2>(scene, options, &state);
 }
 
 }  // namespace sim

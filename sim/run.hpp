@@ -28,6 +28,10 @@ struct RunOptions {
   /// Polled after every step; true ends the run at the current time with a last time-series row
   /// and frame written and the file closed, so the output is complete up to there (SIGINT/SIGTERM).
   std::function<bool()> stop_requested;
+  /// Restart data (RUN.restart.h5, see sim/io/restart_file.hpp) is written at the start, then
+  /// whenever this many wall seconds have passed since the last (0: after every step; < 0: neither),
+  /// and always when stop_requested ends the run. A run that completes removes it.
+  double checkpoint_every = 300;
 };
 
 /// Why a run stopped early: the SolverError's fields (see sim/solver.hpp).
@@ -46,19 +50,26 @@ struct RunSummary {
   double wall_seconds = 0;
   double health_seconds = 0;  ///< of wall_seconds: the solver's health checks and last-good copy
   double physical_time = 0;
+  double end_time = 0, spacing = 0;  ///< the scene's, for messages
   double initial_energy = 0, final_energy = 0, contact_work = 0;
   double energy_drift = 0;  ///< (E_end - E_0 - W_contact) / E_0: what the solver did not conserve
   double min_dt = 0;
   std::string min_dt_limiter;
-  std::map<std::string, std::int64_t> limiter_steps;  ///< steps each criterion set dt
-  double max_penetration = 0;                         ///< largest plate overlap (m)
-  std::optional<double> first_contact;                ///< time of first plate contact (s)
+  std::map<std::string, std::int64_t> limiter_steps;         ///< steps each criterion set dt
+  double max_penetration = 0;                                ///< largest plate overlap (m)
+  std::optional<double> first_contact;                       ///< time of first plate contact (s)
   std::vector<std::pair<std::string, double>> time_by_part;  ///< solver wall time by part of the step (s)
-  std::optional<RunStop> stopped;                     ///< set when a health check stopped the run
-  bool interrupted = false;                           ///< ended early by RunOptions::stop_requested
+  std::optional<RunStop> stopped;                            ///< set when a health check stopped the run
+  bool interrupted = false;                                  ///< ended early by RunOptions::stop_requested
+  std::optional<double> resumed_from;                        ///< physical time of the checkpoint resumed from
 };
 
 RunSummary run_scene(const Scene& scene, const RunOptions& options = {});
+
+/// Continues the run whose output is `run_h5` from its restart data (RUN.restart.h5): the run file
+/// is put back as it was at the checkpoint and the run goes on to its end; the final state is the
+/// one the uninterrupted run reaches, bit for bit. Throws io::RestartError.
+RunSummary resume_run(const std::filesystem::path& run_h5, const RunOptions& options = {});
 
 /// Version string stored in outputs: "sphfrac <version> (<git commit>)".
 std::string version_string();

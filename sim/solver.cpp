@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <type_traits>
 
 namespace sim {
 
@@ -148,7 +150,7 @@ template <int D>
 StepInfo Solver<D>::step() {
   // The state that passed the last health check (copies into existing capacity: no allocation).
   const auto copy0 = std::chrono::steady_clock::now();
-  for_each_evolving(p_, last_good_, [](auto& field, auto& saved) { saved = field; });
+  for_each_evolving_field<D>([&](const char*, auto field) { last_good_.p.*field = p_.*field; });
   last_good_.valid = true;
   last_good_.time = time_;
   last_good_.last_dt = last_dt_;
@@ -196,23 +198,86 @@ StepInfo Solver<D>::step() {
 }
 
 template <int D>
-template <class F>
-void Solver<D>::for_each_evolving(Particles<D>& p, Saved& s, F&& f) {
-  f(p.x, s.x), f(p.v, s.v), f(p.a, s.a);
-  f(p.rho, s.rho), f(p.drho, s.drho), f(p.pressure, s.pressure), f(p.sound_speed, s.sound_speed);
-  f(p.stress, s.stress), f(p.S, s.S), f(p.dS, s.dS), f(p.R, s.R);
-  f(p.damage, s.damage), f(p.damage_root, s.damage_root), f(p.damage_root_rate, s.damage_root_rate);
-  f(p.effective_strain, s.effective_strain);
-}
-
-template <int D>
 void Solver<D>::restore_last_good() {
   if (!last_good_.valid) return;  // no step taken yet: the state is the initial one
-  for_each_evolving(p_, last_good_, [](auto& field, auto& saved) { field.swap(saved); });
+  for_each_evolving_field<D>([&](const char*, auto field) { (p_.*field).swap(last_good_.p.*field); });
   last_good_.valid = false;
   time_ = last_good_.time;
   last_dt_ = last_good_.last_dt;
   steps_ = last_good_.steps;
+}
+
+namespace {
+template <class T>
+std::vector<double> flatten(const std::vector<T>& v) {
+  if constexpr (std::is_same_v<T, double>) {
+    return v;
+  } else {
+    std::vector<double> out;
+    out.reserve(v.size() * T::SizeAtCompileTime);
+    for (const T& e : v) out.insert(out.end(), e.data(), e.data() + T::SizeAtCompileTime);
+    return out;
+  }
+}
+template <class T>
+void unflatten(const std::vector<double>& in, std::vector<T>& v) {
+  if constexpr (std::is_same_v<T, double>) {
+    v = in;
+  } else {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      std::copy_n(&in[i * T::SizeAtCompileTime], T::SizeAtCompileTime, v[i].data());
+  }
+}
+template <class T>
+constexpr std::size_t components() {
+  if constexpr (std::is_same_v<T, double>)
+    return 1;
+  else
+    return T::SizeAtCompileTime;
+}
+}  // namespace
+
+template <int D>
+void Solver<D>::save_state(io::RestartState& s) const {
+  for_each_evolving_field<D>(
+      [&](const char* name, auto field) { s.arrays[std::string("particles.") + name] = flatten(p_.*field); });
+  s.scalars["solver.time"] = time_;
+  s.scalars["solver.last_dt"] = last_dt_;
+  s.scalars["solver.steps"] = static_cast<double>(steps_);
+  s.scalars["solver.dt0"] = dt0_;
+  s.scalars["solver.particles"] = static_cast<double>(p_.size());
+  for (const auto& t : terms_) t->save_state(s);
+}
+
+template <int D>
+void Solver<D>::load_state(const io::RestartState& s) {
+  auto scalar = [&](const std::string& key) {
+    const auto it = s.scalars.find(key);
+    if (it == s.scalars.end()) throw std::invalid_argument("missing value " + key);
+    return it->second;
+  };
+  if (scalar("solver.particles") != static_cast<double>(p_.size()))
+    throw std::invalid_argument(
+        fmt::format("{} particles saved, the scene makes {}", scalar("solver.particles"), p_.size()));
+  for_each_evolving_field<D>([&](const char* name, auto field) {
+    auto& v = p_.*field;
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    const auto it = s.arrays.find(std::string("particles.") + name);
+    const std::size_t expected = v.size() * components<T>();
+    const std::size_t got = it == s.arrays.end() ? 0 : it->second.size();
+    if (got != expected)
+      throw std::invalid_argument(
+          fmt::format("field {} has {} values, the scene needs {}", name, got, expected));
+    if (expected) unflatten(it->second, v);
+  });
+  time_ = scalar("solver.time");
+  last_dt_ = scalar("solver.last_dt");
+  steps_ = static_cast<std::int64_t>(scalar("solver.steps"));
+  dt0_ = scalar("solver.dt0");
+  for (auto& t : terms_) t->load_state(s);
+  // Pairs, stress, correction and forces at the restored positions: what the step that wrote the
+  // restart data had computed last, recomputed from the same state, so the run continues bit for bit.
+  evaluate_forces();
 }
 
 template <int D>

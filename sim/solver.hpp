@@ -96,6 +96,12 @@ class Solver {
   /// After a SolverError from step(): put back the state that last passed the health checks (the
   /// particles, time and step count before the failed step), so that it can be written as a frame.
   void restore_last_good();
+  /// Everything needed to continue this run bit for bit (evolving fields, clock, step count, the
+  /// terms' own state), for the restart file. Fixed data (ids, masses, flaws) comes from the scene.
+  void save_state(io::RestartState& state) const;
+  /// Puts a saved state into a solver built from the same scene, then evaluates the forces.
+  /// Throws std::invalid_argument when the state does not fit the scene.
+  void load_state(const io::RestartState& state);
   /// Total energy at the start and the external work so far (the energy-growth check's reference).
   double initial_energy() const { return e0_; }
   double external_work() const;
@@ -128,18 +134,13 @@ class Solver {
   double e0_ = 0, dt0_ = 0;
   double health_seconds_ = 0;
   Vec<D> region_min_, region_max_;
-  /// The fields a step changes (not ids, masses or flaw lists, which never change).
+  /// The state that passed the last health check: the evolving fields (for_each_evolving_field).
   struct Saved {
-    std::vector<Vec<D>> x, v, a;
-    std::vector<double> rho, drho, pressure, sound_speed, damage, damage_root, damage_root_rate,
-        effective_strain;
-    std::vector<Mat3> stress, S, dS, R;
+    Particles<D> p;
     double time = 0, last_dt = 0;
     std::int64_t steps = 0;
     bool valid = false;
   } last_good_;
-  template <class F>
-  static void for_each_evolving(Particles<D>& p, Saved& s, F&& f);
 };
 
 extern template class Solver<2>;

@@ -11,97 +11,14 @@
 #include <utility>
 #include <vector>
 
+#include "sim/io/hdf5_support.hpp"
 #include "sim/io/xdmf_writer.hpp"
 
 namespace sim::io {
 namespace {
 
-constexpr hid_t kInvalid = -1;
 // Time-series chunk: 1024 doubles = 8 KiB, a few chunks per typical run, cheap to extend.
 constexpr hsize_t kChunkRows = 1024;
-
-// Owns one HDF5 identifier and closes it with the matching H5?close.
-class Hid {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Hid() = default;
-  Hid(hid_t id, Closer close) : id_(id), close_(close) {}
-  Hid(Hid&& o) noexcept : id_(std::exchange(o.id_, kInvalid)), close_(o.close_) {}
-  Hid& operator=(Hid&& o) noexcept {
-    if (this != &o) {
-      reset();
-      id_ = std::exchange(o.id_, kInvalid);
-      close_ = o.close_;
-    }
-    return *this;
-  }
-  ~Hid() { reset(); }
-  void reset() {
-    if (id_ >= 0 && close_) close_(id_);
-    id_ = kInvalid;
-  }
-  hid_t release() { return std::exchange(id_, kInvalid); }
-  bool valid() const { return id_ >= 0; }
-  operator hid_t() const { return id_; }
-
- private:
-  hid_t id_ = kInvalid;
-  Closer close_ = nullptr;
-};
-
-// HDF5 prints its error stack to stderr by default; we report failures as exceptions instead.
-class SilenceHdf5 {
- public:
-  SilenceHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~SilenceHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  SilenceHdf5(const SilenceHdf5&) = delete;
-  SilenceHdf5& operator=(const SilenceHdf5&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-// The outermost and innermost entries of HDF5's error stack: what failed and the root cause
-// (which carries errno and the OS message for file errors).
-std::string hdf5_reason() {
-  std::vector<std::string> msgs;
-  H5Ewalk2(
-      H5E_DEFAULT, H5E_WALK_DOWNWARD,
-      [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
-        static_cast<std::vector<std::string>*>(out)->emplace_back(e->desc ? e->desc : "");
-        return 0;
-      },
-      &msgs);
-  H5Eclear2(H5E_DEFAULT);
-  if (msgs.empty()) return "unknown HDF5 error";
-  if (msgs.size() == 1) return msgs.front();
-  return msgs.front() + " (" + msgs.back() + ")";
-}
-
-// Fixed-length, NUL-padded UTF-8 strings, packed into one buffer. Not variable-length on purpose:
-// those are read through HDF5's global heap, where libhdf5 1.10 crashes on a corrupted file
-// instead of returning an error.
-struct PackedStrings {
-  Hid type;
-  std::vector<char> bytes;
-};
-
-PackedStrings pack(const std::vector<std::string>& values) {
-  std::size_t size = 1;  // HDF5 string types cannot have size 0
-  for (const std::string& v : values) size = std::max(size, v.size());
-  PackedStrings p{Hid(H5Tcopy(H5T_C_S1), H5Tclose), std::vector<char>(size * values.size(), '\0')};
-  H5Tset_size(p.type, size);
-  H5Tset_strpad(p.type, H5T_STR_NULLPAD);
-  H5Tset_cset(p.type, H5T_CSET_UTF8);
-  for (std::size_t k = 0; k < values.size(); ++k)
-    std::copy(values[k].begin(), values[k].end(), &p.bytes[k * size]);
-  return p;
-}
-
 bool bad_name(const std::string& name) { return name.empty() || name == "." || name.find('/') != name.npos; }
 
 // Why a frame must be refused, or "" if it is fine. Checked before anything is written.
@@ -276,6 +193,73 @@ RunWriter::RunWriter(const std::filesystem::path& h5_path, const RunInfo& info)
       H5Gclose);
   m.attr_strings(series, "dt_limiter_names", info.limiter_names);
   flush();  // an empty run is already a valid file with a valid (empty) XDMF
+}
+
+RunWriter::RunWriter() : impl_(std::make_unique<Impl>()) {}
+
+namespace {
+// Collects the frame groups' names (/frames/NNNNNN, in name order = write order).
+herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+  return 0;
+}
+}  // namespace
+
+RunWriter RunWriter::reopen(const std::filesystem::path& h5_path) {
+  RunWriter w;
+  Impl& m = *w.impl_;
+  m.h5_path = h5_path;
+  m.xdmf_path = std::filesystem::path(h5_path).replace_extension(".xdmf");
+  SilenceHdf5 silence;
+  Hid fapl(m.make(H5Pcreate(H5P_FILE_ACCESS), "file access list"), H5Pclose);
+  m.ok(H5Pset_file_locking(fapl, false, true), "disable file locking");
+  m.file = Hid(m.make(H5Fopen(h5_path.c_str(), H5F_ACC_RDWR, fapl), "cannot open the run file"), H5Fclose);
+  // Frames: the XDMF index is rebuilt from the groups themselves.
+  Hid frames(m.make(H5Gopen2(m.file, "/frames", H5P_DEFAULT), "open /frames"), H5Gclose);
+  std::vector<std::string> names;
+  m.ok(H5Literate(frames, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &names), "list /frames");
+  for (const std::string& name : names) {
+    const std::string group = "/frames/" + name;
+    Hid g(m.make(H5Gopen2(m.file, group.c_str(), H5P_DEFAULT), "open " + group), H5Gclose);
+    XdmfFrame xf{group, 0.0, 0, {}};
+    Hid time(m.make(H5Aopen(g, "time", H5P_DEFAULT), group + " time"), H5Aclose);
+    m.ok(H5Aread(time, H5T_NATIVE_DOUBLE, &xf.time), "read " + group + " time");
+    std::vector<std::string> datasets;
+    m.ok(H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &datasets), "list " + group);
+    for (const std::string& field : datasets) {
+      Hid ds(m.make(H5Dopen2(g, field.c_str(), H5P_DEFAULT), "open " + group + "/" + field), H5Dclose);
+      Hid space(m.make(H5Dget_space(ds), "dataspace"), H5Sclose);
+      hsize_t dims[2] = {0, 1};
+      const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+      if (rank < 1 || rank > 2) m.fail(group + "/" + field + " has rank " + std::to_string(rank));
+      xf.particles = dims[0];
+      if (field != "id") xf.fields.push_back({field, static_cast<int>(rank == 2 ? dims[1] : 1)});
+    }
+    m.frames.push_back(std::move(xf));
+  }
+  // Time series: columns in their stored order, appending after the rows already written.
+  Hid series(m.make(H5Gopen2(m.file, "/timeseries", H5P_DEFAULT), "open /timeseries"), H5Gclose);
+  if (H5Aexists(series, "column_names") > 0) {
+    Hid attr(m.make(H5Aopen(series, "column_names", H5P_DEFAULT), "open column_names"), H5Aclose);
+    Hid type(m.make(H5Aget_type(attr), "column_names type"), H5Tclose);
+    Hid space(m.make(H5Aget_space(attr), "column_names space"), H5Sclose);
+    const std::size_t size = H5Tget_size(type);
+    std::vector<char> bytes(size * static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    m.ok(H5Aread(attr, type, bytes.data()), "read column_names");
+    m.ts_names = unpack(bytes, size);
+    m.ts_pending.resize(m.ts_names.size());
+    for (const std::string& name : m.ts_names) {
+      m.ts_datasets.emplace_back(
+          m.make(H5Dopen2(series, name.c_str(), H5P_DEFAULT), "open /timeseries/" + name), H5Dclose);
+      Hid s(m.make(H5Dget_space(m.ts_datasets.back()), "dataspace"), H5Sclose);
+      hsize_t rows = 0;
+      H5Sget_simple_extent_dims(s, &rows, nullptr);
+      if (m.ts_datasets.size() > 1 && rows != m.ts_rows_written)
+        m.fail("time-series columns differ in length");
+      m.ts_rows_written = rows;
+    }
+  }
+  return w;
 }
 
 RunWriter::RunWriter(RunWriter&&) noexcept = default;

@@ -15,6 +15,9 @@ class RunWriter {
   /// Creates (truncates) `h5_path` and writes the run metadata; the XDMF goes to the same stem
   /// with extension ".xdmf".
   RunWriter(const std::filesystem::path& h5_path, const RunInfo& info);
+  /// Opens an existing run file to append to it (a resumed run): the frames and time-series rows
+  /// already in it stay, numbering and columns continue from them.
+  static RunWriter reopen(const std::filesystem::path& h5_path);
   ~RunWriter();  ///< flushes and closes; never throws (a failure is logged)
   RunWriter(RunWriter&&) noexcept;
   RunWriter(const RunWriter&) = delete;
@@ -41,6 +44,7 @@ class RunWriter {
   static constexpr std::size_t kRowsPerWrite = 256;
 
  private:
+  RunWriter();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -74,4 +74,17 @@ struct Particles {
   }
 };
 
+/// Every field a step changes, by name, as a pointer to member (ids, masses, flaw lists and the
+/// per-evaluation kernel-gradient correction are fixed or recomputed): the solver's last-good copy
+/// and its restart data visit exactly these.
+template <int D, class F>
+void for_each_evolving_field(F&& f) {
+  using P = Particles<D>;
+  f("x", &P::x), f("v", &P::v), f("a", &P::a);
+  f("rho", &P::rho), f("drho", &P::drho), f("pressure", &P::pressure), f("sound_speed", &P::sound_speed);
+  f("stress", &P::stress), f("S", &P::S), f("dS", &P::dS), f("R", &P::R);
+  f("damage", &P::damage), f("damage_root", &P::damage_root), f("damage_root_rate", &P::damage_root_rate);
+  f("effective_strain", &P::effective_strain);
+}
+
 }  // namespace sim

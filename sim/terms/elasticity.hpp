@@ -11,6 +11,8 @@
 // adjoint, in the momentum equation (sigma_i B_i^T / rho_i^2 + sigma_j B_j^T / rho_j^2): this term
 // computes B_i at each force evaluation and the other two read it. The momentum pair stays
 // antisymmetric, so linear momentum is still conserved exactly.
+#include <Eigen/Eigenvalues>
+
 #include "sim/terms/term.hpp"
 
 namespace sim {
@@ -34,14 +36,16 @@ inline constexpr double kMinCorrectionSingularValue = 0.2;
 ///   (+22 % E_0 in one step at 0.96 ms), and not correcting there removed it.
 inline constexpr double kMaxCorrectedDamage = 0.99;
 
-/// Smallest singular value of a D x D matrix (closed form in 2D).
+/// Smallest singular value of a D x D matrix (closed form in 2D, from M^T M in 3D).
 template <int D>
 double smallest_singular_value(const MatD<D>& m) {
   if constexpr (D == 2) {
     const double f2 = m.squaredNorm(), det = m.determinant();
     return std::sqrt(std::max(0.0, 0.5 * (f2 - std::sqrt(std::max(0.0, f2 * f2 - 4 * det * det)))));
   } else {
-    return Eigen::JacobiSVD<MatD<D>>(m).singularValues()[D - 1];
+    Eigen::SelfAdjointEigenSolver<MatD<D>> eig;
+    eig.computeDirect(m.transpose() * m, Eigen::EigenvaluesOnly);  // ascending
+    return std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
   }
 }
 

@@ -4,9 +4,10 @@
 // spring as stiff as a particle-sized cell of the material; with the default kappa the overlap
 // stays a few per cent of dx at 100 m/s. Frictionless by default; optional regularised Coulomb
 // friction F_t = -mu F_n v_t / max(|v_t|, v_reg). Contact force, work and overlap are recorded.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <optional>
 
 #include "sim/scene/scene.hpp"
@@ -72,6 +73,18 @@ class PlateContact final : public Term<D> {
     ++this->sweeps;
   }
   void after_step(const StepContext<D>&, double dt) override { work_ += total_power_ * dt; }
+  // previous_ needs no saving: finish() sets it from the positions alone.
+  void save_state(io::RestartState& s) const override {
+    s.scalars["plate_contact.work"] = work_;
+    s.scalars["plate_contact.max_overlap"] = max_overlap_;
+    s.scalars["plate_contact.first_contact"] = first_contact_ ? *first_contact_ : -1.0;
+  }
+  void load_state(const io::RestartState& s) override {
+    work_ = s.scalars.at("plate_contact.work");
+    max_overlap_ = s.scalars.at("plate_contact.max_overlap");
+    const double t = s.scalars.at("plate_contact.first_contact");
+    first_contact_ = t >= 0 ? std::optional<double>(t) : std::nullopt;
+  }
   /// Resolve the contact spring: omega dt <= 0.6 (well inside leapfrog's stability bound of 2).
   TimeStepLimit time_step(const StepContext<D>&) const override {
     return {min_mass_ > 0 ? 0.6 * std::sqrt(min_mass_ / k_) : TimeStepLimit{}.dt, "contact"};
@@ -92,16 +105,20 @@ class PlateContact final : public Term<D> {
     if (force_.empty() || !(force_[worst] / k_ > bound)) return std::nullopt;
     const double vn = -c.p.v[worst].dot(normal_);
     return HealthIssue{
-        "penetration", worst, fmt::format("plate overlap {:.3g} dx (bound health.penetration = {} dx)",
-                                          force_[worst] / k_ / c.dx, h.penetration),
-        fmt::format("the penalty spring is too soft for the approach speed ({:.4g} m/s into the plate now): a "
-                    "particle reaching speed v overlaps by about dx v / c_L / sqrt(plate.stiffness_factor); raise "
-                    "plate.stiffness_factor (the contact time step shrinks as 1/sqrt of it)",
-                    vn)};
+        "penetration", worst,
+        fmt::format("plate overlap {:.3g} dx (bound health.penetration = {} dx)", force_[worst] / k_ / c.dx,
+                    h.penetration),
+        fmt::format(
+            "the penalty spring is too soft for the approach speed ({:.4g} m/s into the plate now): a "
+            "particle reaching speed v overlaps by about dx v / c_L / sqrt(plate.stiffness_factor); raise "
+            "plate.stiffness_factor (the contact time step shrinks as 1/sqrt of it)",
+            vn)};
   }
   std::optional<double> first_contact() const { return first_contact_; }
   double max_overlap() const { return max_overlap_; }
-  double work() const { return work_; }  ///< work done by the plate on the particles so far (J, per metre in 2D)
+  double work() const {
+    return work_;
+  }  ///< work done by the plate on the particles so far (J, per metre in 2D)
 
  private:
   Vec<D> point_ = Vec<D>::Zero(), normal_ = Vec<D>::Zero();

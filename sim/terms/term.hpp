@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "sim/io/frame.hpp"
+#include "sim/io/restart_file.hpp"
 #include "sim/kernel/kernels.hpp"
 #include "sim/material/material.hpp"
 #include "sim/neighbor/neighbor_list.hpp"
@@ -72,7 +73,13 @@ class Term {
   /// the solver's energy-growth check subtracts it.
   virtual double external_work() const { return 0.0; }
   /// This term's own invariants after a step (e.g. plate penetration); an issue stops the run.
-  virtual std::optional<HealthIssue> health(const StepContext<D>&, const HealthConfig&) const { return std::nullopt; }
+  virtual std::optional<HealthIssue> health(const StepContext<D>&, const HealthConfig&) const {
+    return std::nullopt;
+  }
+  /// State this term keeps outside the particle arrays that a later step depends on (e.g. the
+  /// plate's accumulated work), for the restart file; keys are prefixed with the term's name.
+  virtual void save_state(io::RestartState&) const {}
+  virtual void load_state(const io::RestartState&) {}
   /// Integrate this term's own state variables (e.g. stress, damage) over dt with their rates.
   virtual void update(Particles<D>&, double /*dt*/) {}
 

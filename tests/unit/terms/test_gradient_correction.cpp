@@ -56,6 +56,10 @@ TEST(GradientCorrection, SmallestSingularValueClosedForm) {
   sim::MatD<2> rank1;
   rank1 << 1, 2, 2, 4;
   EXPECT_NEAR(sim::smallest_singular_value<2>(rank1), 0.0, 1e-7);
+  sim::MatD<3> m3;
+  m3 << 1.0, 0.2, 0.0, -0.3, 0.5, 0.1, 0.0, 0.4, 0.8;
+  EXPECT_NEAR(sim::smallest_singular_value<3>(m3), Eigen::JacobiSVD<sim::MatD<3>>(m3).singularValues()[2],
+              1e-12);
 }
 
 }  // namespace

@@ -1,0 +1,185 @@
+// `sphfrac run --resume`: a run killed with SIGKILL at random moments (restart data written after
+// every step, so many kills land inside a write), then resumed, possibly killed again, and resumed
+// to the end, ends with the same final frame and time series, bit for bit, as the run that was
+// never interrupted. The kill moments are drawn from a fixed seed, so the test is repeatable.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/support/temp_dir_test.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kScene = std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml";
+
+// The paper disc's full physics (damage, plate) at 300 particles through the first 0.25 ms.
+std::vector<std::string> run_args(const fs::path& out, const std::string& checkpoint_every) {
+  return {"run",
+          kScene,
+          "-o",
+          out.string(),
+          "-q",
+          "--set",
+          "target_count=300",
+          "--set",
+          "time.end=2.5e-4",
+          "--checkpoint-every",
+          checkpoint_every};
+}
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  std::fflush(stdout);  // or the child flushes the parent's buffered lines a second time
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(log.c_str(), "a", stdout);
+    std::freopen(log.c_str(), "a", stderr);
+    std::vector<char*> argv{const_cast<char*>(SPHFRAC_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(SPHFRAC_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+/// Exit code, or -signal if killed.
+int wait_for(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+/// Run to the end; or, with a delay, kill -9 after it. Returns the exit code (or -9).
+int run(const std::vector<std::string>& args, const fs::path& log, double kill_after_s = -1) {
+  const pid_t pid = spawn(args, log);
+  if (kill_after_s >= 0) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(kill_after_s));
+    ::kill(pid, SIGKILL);
+  }
+  return wait_for(pid);
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Every dataset of `group` (raw bytes, in name order), for exact comparison.
+std::vector<std::pair<std::string, std::vector<char>>> datasets(const fs::path& file,
+                                                                const std::string& group) {
+  std::vector<std::pair<std::string, std::vector<char>>> out;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return out;
+  const hid_t g = H5Gopen2(f, group.c_str(), H5P_DEFAULT);
+  H5G_info_t info{};
+  H5Gget_info(g, &info);
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char name[256] = {};
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
+    const hid_t ds = H5Dopen2(g, name, H5P_DEFAULT);
+    const hid_t type = H5Dget_type(ds);
+    std::vector<char> bytes(H5Dget_storage_size(ds));
+    if (!bytes.empty()) H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+    out.emplace_back(name, std::move(bytes));
+    H5Tclose(type);
+    H5Dclose(ds);
+  }
+  H5Gclose(g);
+  H5Fclose(f);
+  return out;
+}
+
+std::string last_frame(const fs::path& file) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return "";
+  const hid_t g = H5Gopen2(f, "/frames", H5P_DEFAULT);
+  H5G_info_t info{};
+  H5Gget_info(g, &info);
+  char name[64] = {};
+  if (info.nlinks)
+    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, info.nlinks - 1, name, sizeof name, H5P_DEFAULT);
+  H5Gclose(g);
+  H5Fclose(f);
+  return std::string("/frames/") + name;
+}
+
+class CliResume : public testing_support::TempDirTest {
+ protected:
+  CliResume() : TempDirTest("sphfrac_resume_") {}
+  const fs::path& dir() const { return dir_; }
+};
+
+TEST_F(CliResume, KilledAtRandomMomentsThenResumedEndsBitForBit) {
+  const fs::path log = dir() / "log.txt";
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run(run_args(dir() / "ref", "-1"), log), 0) << read_text(log);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const fs::path ref = dir() / "ref" / "disc.h5";
+  const std::string final_frame = last_frame(ref);
+  const auto ref_frame = datasets(ref, final_frame), ref_series = datasets(ref, "/timeseries");
+  ASSERT_FALSE(ref_frame.empty());
+  EXPECT_FALSE(fs::exists(dir() / "ref" / "disc.restart.h5"));  // a complete run leaves none
+
+  std::mt19937 rng(20261215);
+  // Checkpointing every step slows the run (a copy of the run file per step): kills up to 3x the
+  // uninterrupted wall time still land inside it.
+  std::uniform_real_distribution<double> moment(0.05 * wall, 3.0 * wall);
+  for (int trial = 0; trial < 3; ++trial) {
+    const fs::path out = dir() / ("cut" + std::to_string(trial)), h5 = out / "disc.h5";
+    int code = run(run_args(out, "0"), log, moment(rng));
+    int kills = code == -SIGKILL ? 1 : 0;
+    // Resume (the first resume is killed too, at another random moment) until the run completes.
+    for (int attempt = 0; code != 0 && attempt < 20; ++attempt) {
+      if (!fs::exists(out / "disc.restart.h5")) {  // killed before the first checkpoint: start again
+        code = run(run_args(out, "0"), log);
+        continue;
+      }
+      code = run({"run", "--resume", h5.string(), "-q", "--checkpoint-every", "0"}, log,
+                 kills == 1 ? moment(rng) : -1.0);
+      if (code == -SIGKILL) ++kills;
+    }
+    ASSERT_EQ(code, 0) << "trial " << trial << "\n" << read_text(log);
+    std::printf("trial %d: killed %d time(s)\n", trial, kills);
+    EXPECT_EQ(last_frame(h5), final_frame);
+    EXPECT_TRUE(datasets(h5, final_frame) == ref_frame) << "trial " << trial << ": final frame differs";
+    EXPECT_TRUE(datasets(h5, "/timeseries") == ref_series) << "trial " << trial << ": time series differs";
+    EXPECT_FALSE(fs::exists(out / "disc.restart.h5"));
+  }
+}
+
+TEST_F(CliResume, MissingRestartDataIsAClearErrorWithExitCode2) {
+  const fs::path log = dir() / "log.txt";
+  ASSERT_EQ(run(run_args(dir(), "-1"), log), 0) << read_text(log);
+  std::ofstream(log, std::ios::trunc).close();
+  EXPECT_EQ(run({"run", "--resume", (dir() / "disc.h5").string()}, log), 2);
+  const std::string text = read_text(log);
+  EXPECT_NE(text.find("disc.restart.h5"), std::string::npos) << text;
+  EXPECT_NE(text.find("no such file"), std::string::npos) << text;
+}
+
+TEST_F(CliResume, SigtermWritesRestartDataAndResumeFinishesTheRun) {
+  const fs::path log = dir() / "log.txt";
+  const pid_t pid = spawn(run_args(dir(), "-1"), log);  // no periodic checkpoints: only the stop's
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(pid, SIGTERM);
+  const int code = wait_for(pid);
+  if (code == 0) GTEST_SKIP() << "the run finished before the signal";
+  ASSERT_EQ(code, 128 + SIGTERM) << read_text(log);
+  ASSERT_TRUE(fs::exists(dir() / "disc.restart.h5"));
+  EXPECT_EQ(run({"run", "--resume", (dir() / "disc.h5").string(), "-q"}, log), 0) << read_text(log);
+  EXPECT_NE(read_text(log).find("resumed from its restart data"), std::string::npos);
+}
+
+}  // namespace
