@@ -3,8 +3,10 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "sim/io/run_writer.hpp"
 
 int main(int argc, char** argv) {
+  sim::io::disable_hdf5_exit_cleanup();  // a full disk must end with exit code 2, not a crash
   CLI::App app{"sphfrac: SPH brittle fracture of rocks and fragment analysis"};
   app.require_subcommand(1);
   cli::ExitCode code = 0;

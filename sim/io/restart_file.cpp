@@ -117,8 +117,16 @@ void write_restart(const fs::path& run_h5, const RestartState& state) {
   const fs::path final_path = restart_path(run_h5), tmp = fs::path(final_path) += ".tmp";
   std::error_code ec;
   fs::copy_file(run_h5, tmp, fs::copy_options::overwrite_existing, ec);
-  if (ec) throw OutputError(tmp, "copy the run file for the restart data: " + ec.message());
-  write_state(tmp, state);
+  if (ec) {
+    fs::remove(tmp, ec);  // a partial copy only takes space; the previous restart data stays
+    throw OutputError(tmp, "copy the run file for the restart data: " + ec.message());
+  }
+  try {
+    write_state(tmp, state);
+  } catch (const OutputError&) {
+    fs::remove(tmp, ec);
+    throw;
+  }
   fs::rename(tmp, final_path, ec);
   if (ec) throw OutputError(final_path, "rename the restart data into place: " + ec.message());
 }

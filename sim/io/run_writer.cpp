@@ -3,11 +3,14 @@
 #include <fmt/format.h>
 #include <hdf5.h>
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -19,6 +22,21 @@ namespace {
 
 // Time-series chunk: 1024 doubles = 8 KiB, a few chunks per typical run, cheap to extend.
 constexpr hsize_t kChunkRows = 1024;
+// Bytes the run file may still grow by: the free space of its file system and, if the process has
+// one, the file-size limit (RLIMIT_FSIZE). Unknown: as much as asked for.
+std::uintmax_t room_to_grow(const std::filesystem::path& file) {
+  std::error_code ec;
+  std::uintmax_t room =
+      std::filesystem::space(file.parent_path().empty() ? "." : file.parent_path(), ec).available;
+  if (ec) room = std::numeric_limits<std::uintmax_t>::max();
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    room = std::min<std::uintmax_t>(room, limit.rlim_cur > size ? limit.rlim_cur - size : 0);
+  }
+  return room;
+}
+
 bool bad_name(const std::string& name) { return name.empty() || name == "." || name.find('/') != name.npos; }
 
 // Why a frame must be refused, or "" if it is fine. Checked before anything is written.
@@ -142,8 +160,24 @@ struct RunWriter::Impl {
     }
   }
 
+  // A write that runs out of space leaves HDF5's superblock pointing past the end of the file, and
+  // such a file no longer opens; so a write that would not fit is refused before it starts, and
+  // the file keeps everything written so far. (Another process filling the disk in between can
+  // still defeat this; HDF5 1.10 has no way to undo a half-done write.)
+  void require_room(std::uintmax_t bytes, const std::string& what) const {
+    const std::uintmax_t need = bytes + bytes / 10 + kMetadataMargin;
+    const std::uintmax_t room = room_to_grow(h5_path);
+    if (room < need)
+      throw OutputError(h5_path,
+                        fmt::format("disk full: {} needs about {} kB, the file can grow by {} kB only; the "
+                                    "file holds everything written before",
+                                    what, need / 1024, room / 1024));
+  }
+  static constexpr std::uintmax_t kMetadataMargin = 64 * 1024;
+
   void write_pending_rows() {
     if (ts_names.empty() || ts_pending.front().empty()) return;
+    require_room(ts_names.size() * ts_pending.front().size() * sizeof(double), "the time-series rows");
     if (ts_datasets.empty()) create_timeseries_datasets();
     const hsize_t add = ts_pending.front().size();
     const hsize_t total = ts_rows_written + add;
@@ -194,6 +228,8 @@ RunWriter::RunWriter(const std::filesystem::path& h5_path, const RunInfo& info)
   m.attr_strings(series, "dt_limiter_names", info.limiter_names);
   flush();  // an empty run is already a valid file with a valid (empty) XDMF
 }
+
+void disable_hdf5_exit_cleanup() { H5dont_atexit(); }
 
 RunWriter::RunWriter() : impl_(std::make_unique<Impl>()) {}
 
@@ -283,6 +319,10 @@ void RunWriter::write_frame(const Frame& frame) {
   SilenceHdf5 silence;
   const std::string group = fmt::format("/frames/{:06d}", m.frames.size());
   const std::size_t n = frame.id.size();
+  std::uintmax_t bytes = n * sizeof(std::int64_t);
+  for (const FrameField& f : frame.fields) bytes += f.data.size() * sizeof(double);
+  if (!m.ts_names.empty()) bytes += m.ts_names.size() * m.ts_pending.front().size() * sizeof(double);
+  m.require_room(bytes, "frame " + group);
   try {
     Hid g(m.make(H5Gcreate2(m.file, group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + group),
           H5Gclose);

@@ -10,6 +10,12 @@
 
 namespace sim::io {
 
+/// Call first in main(), before any HDF5 use. After a failed write (full disk) HDF5 1.10 cannot
+/// close the file, and its exit-time clean-up then crashes on that half-closed file (SIGSEGV in
+/// H5F__close_cb); without the clean-up the process ends with the exit code it chose. Every file
+/// we write is flushed and closed explicitly, so the clean-up is not needed.
+void disable_hdf5_exit_cleanup();
+
 class RunWriter {
  public:
   /// Creates (truncates) `h5_path` and writes the run metadata; the XDMF goes to the same stem
