@@ -64,11 +64,13 @@ const std::map<std::string, std::string>& reasons() {
        "stronger rock stores more before its stress is relieved by damage; the paper does not say how its "
        "elastic energy is computed (from the damaged or the undamaged stress), which changes this number "
        "most "
-       "for the shapes that crack early. Our default corrected velocity gradient is not energy-consistent "
-       "with "
-       "the momentum equation and overstates elastic energy in bending (docs/validation.md); with Gray's "
-       "standard gradient the disc's peak was 58 % instead of 60 % (2026-12-15; rerun with `sphfrac run "
-       "cases/paper/disc.toml --set elasticity.velocity_gradient=\"standard\"`), so it does not explain the gap."},
+       "for the shapes that crack early. Until 2026-12-15 the corrected velocity gradient entered the stress "
+       "rate but not the momentum equation, which overstated the elastic energy where the correction matters "
+       "(free surfaces, corners); with the energy-consistent pair now in place the square's peak fell from "
+       "62 % "
+       "to 33 % and the disc's from 60 % to 57 % (docs/validation.md), so the disc's excess over the paper "
+       "is "
+       "not that artefact."},
       {"loading_duration",
        "Ours is the time the elastic energy stays above 5 % of its peak, from the time series; the paper's "
        "was read off its figure. The 5 % level is a choice: a lower level lengthens ours."},
