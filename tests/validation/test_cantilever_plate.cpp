@@ -199,9 +199,10 @@ TEST(CantileverPlate, PeriodConvergesToThinPlateTheory) {
   // the three-point extrapolation carries a few per cent of its own.
   EXPECT_TRUE(std::isfinite(p)) << "periods not monotone in resolution";
   EXPECT_REL("Richardson-limit period / thin-plate theory", T_inf, T_theory, 0.05);
-  // The finest run itself: within 15 %. This is the known disagreement (docs/validation.md): the
-  // SPH plate is too soft, by 11 % at 14 particles across, converging at about first order.
-  EXPECT_REL("period at the finest resolution / theory", c.period, T_theory, 0.15);
+  // The finest run itself: within 10 %. This is the known disagreement (docs/validation.md): the
+  // SPH plate is too soft, by 7.6 % at 14 particles across, converging at about first order
+  // (11 % before the corrected gradient was made energy-consistent, when this bound was 15 %).
+  EXPECT_REL("period at the finest resolution / theory", c.period, T_theory, 0.10);
 }
 
 }  // namespace
