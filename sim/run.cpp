@@ -139,6 +139,8 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     if (!step_or_stop(*solver, last, s, opt, [&] {
           if (solver->time() > last_frame_time) write_frame();  // the last good state, never the bad one
           writer.close();
+          // Resuming would meet the same failure (the run is deterministic): no restart data.
+          std::filesystem::remove(io::restart_path(h5));
         }))
       break;
     ++s.limiter_steps[last.limiter];

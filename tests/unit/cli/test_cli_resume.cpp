@@ -171,8 +171,12 @@ TEST_F(CliResume, MissingRestartDataIsAClearErrorWithExitCode2) {
 
 TEST_F(CliResume, SigtermWritesRestartDataAndResumeFinishesTheRun) {
   const fs::path log = dir() / "log.txt";
-  const pid_t pid = spawn(run_args(dir(), "-1"), log);  // no periodic checkpoints: only the stop's
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  auto args = run_args(dir(), "-1");  // no periodic checkpoints: only the stop's
+  args[8] = "time.end=2e-3";          // long enough to be running when the signal comes
+  const pid_t pid = spawn(args, log);
+  for (int i = 0; i < 400 && !fs::exists(dir() / "disc.h5"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ::kill(pid, SIGTERM);
   const int code = wait_for(pid);
   if (code == 0) GTEST_SKIP() << "the run finished before the signal";
