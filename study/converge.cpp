@@ -88,7 +88,9 @@ std::optional<std::pair<double, std::int64_t>> reusable(const PlannedRun& r) {
   try {
     std::ifstream in(r.record);
     const auto j = nlohmann::json::parse(in);
+    // Same scene and same code: a run from another commit may have other physics.
     if (j.at("scene_toml").get<std::string>() != r.scene.toml_text) return std::nullopt;
+    if (j.at("version").get<std::string>() != sim::version_string()) return std::nullopt;
     return std::pair{j.at("wall_seconds").get<double>(), j.at("steps").get<std::int64_t>()};
   } catch (const std::exception&) {
     return std::nullopt;
