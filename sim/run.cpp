@@ -1,9 +1,14 @@
 #include "sim/run.hpp"
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <set>
+#include <stdexcept>
 
 #include "sim/build.hpp"
 #include "sim/io/frame_builder.hpp"
@@ -45,6 +50,32 @@ bool step_or_stop(Solver<D>& solver, StepInfo& last, RunSummary& s, const RunOpt
   }
 }
 
+// The run loop's own counters in the restart data, checked (a damaged file must not make a count
+// out of NaN or 1e300).
+struct LoopState {
+  int frames = 0;
+  double last_frame_time = -1, min_dt = std::numeric_limits<double>::infinity();
+  std::string min_dt_limiter;
+  std::map<std::string, std::int64_t> limiter_steps;
+};
+
+LoopState loop_state(const io::RestartState& r) {
+  auto count = [](const std::string& key, double v) {
+    if (!(v >= 0 && v <= 9.0e15) || v != std::floor(v))
+      throw std::invalid_argument(fmt::format("{} = {} is not a count", key, v));
+    return static_cast<std::int64_t>(v);
+  };
+  LoopState l;
+  l.frames = static_cast<int>(count("run.frames", r.scalars.at("run.frames")));
+  l.last_frame_time = r.scalars.at("run.last_frame_time");
+  if (const auto it = r.scalars.find("run.min_dt"); it != r.scalars.end()) l.min_dt = it->second;
+  l.min_dt_limiter = r.strings.at("run.min_dt_limiter");
+  const std::string prefix = "run.limiter_steps.";
+  for (const auto& [key, v] : r.scalars)
+    if (key.rfind(prefix, 0) == 0) l.limiter_steps[key.substr(prefix.size())] = count(key, v);
+  return l;
+}
+
 template <int D>
 RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState* resume) {
   using clock = std::chrono::steady_clock;
@@ -53,12 +84,26 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
       scene.output.name.empty() ? std::filesystem::path(scene.source).stem().string() : scene.output.name;
   const std::filesystem::path h5 = std::filesystem::path(scene.output.dir) / (stem + ".h5");
   auto solver = build_solver<D>(scene);
+  LoopState loop;
   if (resume) {
+    const auto restart = io::restart_path(h5);
+    if (const auto v = resume->strings.find("run.version");
+        v == resume->strings.end() || v->second != version_string())
+      throw io::RestartError(
+          restart,
+          fmt::format("it was written by {}, this is {}: resume with the build that "
+                      "started the run (another build may have other physics)",
+                      v == resume->strings.end() ? "an unknown build" : v->second, version_string()));
     try {
       solver->load_state(*resume);
+      loop = loop_state(*resume);
     } catch (const std::exception& e) {
-      throw io::RestartError(io::restart_path(h5), std::string("does not fit the scene: ") + e.what());
+      throw io::RestartError(restart, std::string("does not fit the scene: ") + e.what());
     }
+    if (solver->time() > scene.time.end)
+      throw io::RestartError(
+          restart, fmt::format("its time {} s is past the scene's end {} s", solver->time(), scene.time.end));
+    io::restore_run_file(h5);  // only now: restart data that does not fit leaves RUN.h5 as it was
   }
   const auto* plate = dynamic_cast<const PlateContact<D>*>(solver->term("plate_contact"));
 
@@ -97,35 +142,35 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     ++s.frames;
     last_frame_time = solver->time();
   };
-  // Restart data: the solver's state and this loop's own (frames written, step statistics).
+  // Restart data: the solver's state and this loop's own (frames written, step statistics). A
+  // checkpoint that cannot be written (disk full) is reported and the run goes on: the previous
+  // restart data stays valid, and the run's own output decides whether it can continue.
   auto last_checkpoint = clock::now();
   auto checkpoint = [&]() {
-    writer.flush();  // the rows and frames so far are in the file the restart data copies
-    io::RestartState st;
-    solver->save_state(st);
-    st.scalars["run.frames"] = s.frames;
-    st.scalars["run.last_frame_time"] = last_frame_time;
-    st.scalars["run.min_dt"] = s.min_dt;
-    st.strings["run.min_dt_limiter"] = s.min_dt_limiter;
-    for (const auto& [name, n] : s.limiter_steps)
-      st.scalars["run.limiter_steps." + name] = static_cast<double>(n);
-    io::write_restart(h5, st);
     last_checkpoint = clock::now();
+    try {
+      writer.flush();  // the rows and frames so far are in the file the restart data copies
+      io::RestartState st;
+      solver->save_state(st);
+      st.strings["run.version"] = version_string();
+      st.scalars["run.frames"] = s.frames;
+      st.scalars["run.last_frame_time"] = last_frame_time;
+      if (std::isfinite(s.min_dt)) st.scalars["run.min_dt"] = s.min_dt;
+      st.strings["run.min_dt_limiter"] = s.min_dt_limiter;
+      for (const auto& [name, n] : s.limiter_steps)
+        st.scalars["run.limiter_steps." + name] = static_cast<double>(n);
+      io::write_restart(h5, st);
+    } catch (const io::OutputError& e) {
+      spdlog::warn("restart data not written ({}); the run goes on", e.what());
+    }
   };
   if (resume) {
     s.resumed_from = solver->time();
-    try {
-      s.frames = static_cast<int>(resume->scalars.at("run.frames"));
-      last_frame_time = resume->scalars.at("run.last_frame_time");
-      s.min_dt = resume->scalars.at("run.min_dt");
-      s.min_dt_limiter = resume->strings.at("run.min_dt_limiter");
-    } catch (const std::out_of_range&) {
-      throw io::RestartError(io::restart_path(h5), "the run loop's values (run.*) are missing");
-    }
-    const std::string prefix = "run.limiter_steps.";
-    for (const auto& [key, n] : resume->scalars)
-      if (key.rfind(prefix, 0) == 0)
-        s.limiter_steps[key.substr(prefix.size())] = static_cast<std::int64_t>(n);
+    s.frames = loop.frames;
+    last_frame_time = loop.last_frame_time;
+    s.min_dt = loop.min_dt;
+    s.min_dt_limiter = loop.min_dt_limiter;
+    s.limiter_steps = loop.limiter_steps;
   } else {
     write_row();
     write_frame();
@@ -140,7 +185,8 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
           if (solver->time() > last_frame_time) write_frame();  // the last good state, never the bad one
           writer.close();
           // Resuming would meet the same failure (the run is deterministic): no restart data.
-          std::filesystem::remove(io::restart_path(h5));
+          std::error_code ignored;
+          std::filesystem::remove(io::restart_path(h5), ignored);
         }))
       break;
     ++s.limiter_steps[last.limiter];
@@ -154,9 +200,11 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     if (row_due) write_row();
     if (at_target) write_frame();
     if (opt.stop_requested && opt.stop_requested()) {  // asked to stop: end with the state reached
+      // Restart data first, so that the extra row and frame below (the state reached, for the
+      // user) are not in it and a resumed run ends as the uninterrupted one, bit for bit.
+      checkpoint();
       if (!row_due) write_row();
       if (!at_target) write_frame();
-      checkpoint();  // always: an interrupted run can be resumed
       s.interrupted = true;
       break;
     }
@@ -209,7 +257,6 @@ RunSummary resume_run(const std::filesystem::path& run_h5, const RunOptions& opt
   }
   scene.output.dir = run_h5.parent_path().empty() ? "." : run_h5.parent_path().string();
   scene.output.name = run_h5.stem().string();
-  io::restore_run_file(run_h5);
   return scene.dimension == 3 ? run<3>(scene, options, &state) : run<2>(scene, options, &state);
 }
 

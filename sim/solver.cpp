@@ -270,10 +270,16 @@ void Solver<D>::load_state(const io::RestartState& s) {
           fmt::format("field {} has {} values, the scene needs {}", name, got, expected));
     if (expected) unflatten(it->second, v);
   });
-  time_ = scalar("solver.time");
-  last_dt_ = scalar("solver.last_dt");
-  steps_ = static_cast<std::int64_t>(scalar("solver.steps"));
-  dt0_ = scalar("solver.dt0");
+  const double time = scalar("solver.time"), last_dt = scalar("solver.last_dt"),
+               steps = scalar("solver.steps"), dt0 = scalar("solver.dt0");
+  if (!(time >= 0) || !(last_dt >= 0) || !(dt0 >= 0) || !(steps >= 0 && steps <= 9.0e15) ||
+      steps != std::floor(steps))
+    throw std::invalid_argument(
+        fmt::format("clock out of range: time {}, last_dt {}, dt0 {}, steps {}", time, last_dt, dt0, steps));
+  time_ = time;
+  last_dt_ = last_dt;
+  steps_ = static_cast<std::int64_t>(steps);
+  dt0_ = dt0;
   for (auto& t : terms_) t->load_state(s);
   // Pairs, stress, correction and forces at the restored positions: what the step that wrote the
   // restart data had computed last, recomputed from the same state, so the run continues bit for bit.

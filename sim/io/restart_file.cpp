@@ -49,13 +49,21 @@ void write_state(const fs::path& path, const RestartState& state) {
     Hid attr(H5Acreate2(group, name.c_str(), p.type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     if (!attr.valid() || H5Awrite(attr, p.type, p.bytes.data()) < 0) fail("write /restart attribute " + name);
   }
+  group.reset();  // or H5Fclose only defers the close, and its error would go unseen
   if (H5Fclose(file.release()) < 0) fail("close the restart copy");
+}
+
+// Exactly one element: anything else is refused before a read that would write past one value.
+bool single_element(hid_t obj, bool dataset) {
+  Hid space(dataset ? H5Dget_space(obj) : H5Aget_space(obj), H5Sclose);
+  return space.valid() && H5Sget_simple_extent_npoints(space) == 1;
 }
 
 // A fixed-length string, scalar, from an attribute or a dataset (the run file's /scene).
 std::string read_string(hid_t obj, bool dataset) {
   Hid type(dataset ? H5Dget_type(obj) : H5Aget_type(obj), H5Tclose);
   if (!type.valid() || H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) > 0) return {};
+  if (!single_element(obj, dataset)) return {};
   const std::size_t size = H5Tget_size(type);
   std::vector<char> bytes(size, '\0');
   const herr_t status = dataset ? H5Dread(obj, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data())
@@ -71,7 +79,11 @@ struct Reader {
   std::string problem;  // first problem met inside an HDF5 iteration callback
 };
 
-herr_t read_dataset(hid_t group, const char* name, const H5L_info_t*, void* data) {
+// At most this many values per array (a billion particles' worth of 3x3 tensors): a larger extent
+// is a damaged file, not a run.
+constexpr hsize_t kMaxValues = hsize_t(1) << 33;
+
+herr_t read_dataset(hid_t group, const char* name, const H5L_info_t*, void* data) try {
   auto& r = *static_cast<Reader*>(data);
   Hid ds(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
   Hid space(ds.valid() ? H5Dget_space(ds) : -1, H5Sclose);
@@ -79,7 +91,9 @@ herr_t read_dataset(hid_t group, const char* name, const H5L_info_t*, void* data
   const int rank = H5Sget_simple_extent_ndims(space);
   hsize_t n = 0;
   if (rank == 1) H5Sget_simple_extent_dims(space, &n, nullptr);
-  if (rank > 1) return r.problem = fmt::format("dataset /restart/{} has rank {}, expected 1", name, rank), -1;
+  if (rank > 1 || rank < 0)
+    return r.problem = fmt::format("dataset /restart/{} has rank {}, expected 1", name, rank), -1;
+  if (n > kMaxValues) return r.problem = fmt::format("dataset /restart/{} claims {} values", name, n), -1;
   std::vector<double> values(n);
   if (n && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
     return r.problem = fmt::format("dataset /restart/{} cannot be read", name), -1;
@@ -87,22 +101,30 @@ herr_t read_dataset(hid_t group, const char* name, const H5L_info_t*, void* data
     if (!std::isfinite(v)) return r.problem = fmt::format("dataset /restart/{} holds {}", name, v), -1;
   r.state.arrays[name] = std::move(values);
   return 0;
+} catch (const std::exception& e) {  // never unwind through HDF5's C frames
+  static_cast<Reader*>(data)->problem = fmt::format("dataset /restart/{}: {}", name, e.what());
+  return -1;
 }
 
-herr_t read_attribute(hid_t group, const char* name, const H5A_info_t*, void* data) {
+herr_t read_attribute(hid_t group, const char* name, const H5A_info_t*, void* data) try {
   auto& r = *static_cast<Reader*>(data);
   Hid attr(H5Aopen(group, name, H5P_DEFAULT), H5Aclose);
   Hid type(attr.valid() ? H5Aget_type(attr) : -1, H5Tclose);
   if (!type.valid()) return r.problem = fmt::format("attribute {} cannot be opened", name), -1;
+  if (!single_element(attr, false))
+    return r.problem = fmt::format("attribute {} is not a single value", name), -1;
   if (H5Tget_class(type) == H5T_STRING) {
     r.state.strings[name] = read_string(attr, false);
     return 0;
   }
   double v = 0;
-  if (H5Aread(attr, H5T_NATIVE_DOUBLE, &v) < 0)
-    return r.problem = fmt::format("attribute {} is not a number", name), -1;
+  if (H5Aread(attr, H5T_NATIVE_DOUBLE, &v) < 0 || !std::isfinite(v))
+    return r.problem = fmt::format("attribute {} is not a finite number", name), -1;
   r.state.scalars[name] = v;
   return 0;
+} catch (const std::exception& e) {
+  static_cast<Reader*>(data)->problem = fmt::format("attribute {}: {}", name, e.what());
+  return -1;
 }
 
 }  // namespace

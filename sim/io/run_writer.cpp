@@ -259,15 +259,18 @@ RunWriter RunWriter::reopen(const std::filesystem::path& h5_path) {
     Hid g(m.make(H5Gopen2(m.file, group.c_str(), H5P_DEFAULT), "open " + group), H5Gclose);
     XdmfFrame xf{group, 0.0, 0, {}};
     Hid time(m.make(H5Aopen(g, "time", H5P_DEFAULT), group + " time"), H5Aclose);
+    Hid time_space(m.make(H5Aget_space(time), group + " time"), H5Sclose);
+    if (H5Sget_simple_extent_npoints(time_space) != 1) m.fail(group + " time is not a single value");
     m.ok(H5Aread(time, H5T_NATIVE_DOUBLE, &xf.time), "read " + group + " time");
     std::vector<std::string> datasets;
     m.ok(H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &datasets), "list " + group);
     for (const std::string& field : datasets) {
       Hid ds(m.make(H5Dopen2(g, field.c_str(), H5P_DEFAULT), "open " + group + "/" + field), H5Dclose);
       Hid space(m.make(H5Dget_space(ds), "dataspace"), H5Sclose);
-      hsize_t dims[2] = {0, 1};
-      const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+      const int rank = H5Sget_simple_extent_ndims(space);
       if (rank < 1 || rank > 2) m.fail(group + "/" + field + " has rank " + std::to_string(rank));
+      hsize_t dims[2] = {0, 1};
+      H5Sget_simple_extent_dims(space, dims, nullptr);
       xf.particles = dims[0];
       if (field != "id") xf.fields.push_back({field, static_cast<int>(rank == 2 ? dims[1] : 1)});
     }
@@ -289,6 +292,7 @@ RunWriter RunWriter::reopen(const std::filesystem::path& h5_path) {
           m.make(H5Dopen2(series, name.c_str(), H5P_DEFAULT), "open /timeseries/" + name), H5Dclose);
       Hid s(m.make(H5Dget_space(m.ts_datasets.back()), "dataspace"), H5Sclose);
       hsize_t rows = 0;
+      if (H5Sget_simple_extent_ndims(s) != 1) m.fail("/timeseries/" + name + " is not one column");
       H5Sget_simple_extent_dims(s, &rows, nullptr);
       if (m.ts_datasets.size() > 1 && rows != m.ts_rows_written)
         m.fail("time-series columns differ in length");

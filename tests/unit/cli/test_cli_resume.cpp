@@ -169,21 +169,75 @@ TEST_F(CliResume, MissingRestartDataIsAClearErrorWithExitCode2) {
   EXPECT_NE(text.find("no such file"), std::string::npos) << text;
 }
 
-TEST_F(CliResume, SigtermWritesRestartDataAndResumeFinishesTheRun) {
-  const fs::path log = dir() / "log.txt";
-  auto args = run_args(dir(), "-1");  // no periodic checkpoints: only the stop's
-  args[8] = "time.end=2e-3";          // long enough to be running when the signal comes
+// A run stopped by SIGTERM (restart data only at the stop), for the two tests below.
+int stop_with_sigterm(const fs::path& dir, const fs::path& log) {
+  auto args = run_args(dir, "-1");  // no periodic checkpoints: only the stop's
+  args[8] = "time.end=2e-3";        // long enough to be running when the signal comes
   const pid_t pid = spawn(args, log);
-  for (int i = 0; i < 400 && !fs::exists(dir() / "disc.h5"); ++i)
+  for (int i = 0; i < 400 && !fs::exists(dir / "disc.h5"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ::kill(pid, SIGTERM);
-  const int code = wait_for(pid);
-  if (code == 0) GTEST_SKIP() << "the run finished before the signal";
+  return wait_for(pid);
+}
+
+TEST_F(CliResume, SigtermStopThenResumeEndsBitForBit) {
+  const fs::path log = dir() / "log.txt";
+  auto ref_args = run_args(dir() / "ref", "-1");
+  ref_args[8] = "time.end=2e-3";
+  ASSERT_EQ(run(ref_args, log), 0) << read_text(log);
+  const fs::path ref = dir() / "ref" / "disc.h5";
+  const int code = stop_with_sigterm(dir(), log);
   ASSERT_EQ(code, 128 + SIGTERM) << read_text(log);
   ASSERT_TRUE(fs::exists(dir() / "disc.restart.h5"));
   EXPECT_EQ(run({"run", "--resume", (dir() / "disc.h5").string(), "-q"}, log), 0) << read_text(log);
   EXPECT_NE(read_text(log).find("resumed from its restart data"), std::string::npos);
+  // The stop wrote an extra row and frame for the user; the resumed run replaced them.
+  const std::string final_frame = last_frame(ref);
+  EXPECT_EQ(last_frame(dir() / "disc.h5"), final_frame);
+  EXPECT_TRUE(datasets(dir() / "disc.h5", final_frame) == datasets(ref, final_frame));
+  EXPECT_TRUE(datasets(dir() / "disc.h5", "/timeseries") == datasets(ref, "/timeseries"));
+}
+
+TEST_F(CliResume, DamagedRestartDataIsRefusedAndTheRunFileKept) {
+  const fs::path log = dir() / "log.txt", h5 = dir() / "disc.h5", restart = dir() / "disc.restart.h5";
+  ASSERT_EQ(stop_with_sigterm(dir(), log), 128 + SIGTERM) << read_text(log);
+  const std::string frame_before = last_frame(h5);
+  // solver.time becomes an array of four values: a reader that trusts the shape writes past one double.
+  {
+    const hid_t f = H5Fopen(restart.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t g = H5Gopen2(f, "/restart", H5P_DEFAULT);
+    H5Adelete(g, "solver.time");
+    const hsize_t four = 4;
+    const double values[4] = {1, 2, 3, 4};
+    const hid_t space = H5Screate_simple(1, &four, nullptr);
+    const hid_t a = H5Acreate2(g, "solver.time", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_DOUBLE, values);
+    H5Aclose(a), H5Sclose(space), H5Gclose(g), H5Fclose(f);
+  }
+  std::ofstream(log, std::ios::trunc).close();
+  EXPECT_EQ(run({"run", "--resume", h5.string(), "-q"}, log), 2);
+  EXPECT_NE(read_text(log).find("solver.time is not a single value"), std::string::npos) << read_text(log);
+  EXPECT_EQ(last_frame(h5), frame_before);  // the run file was not touched
+  // A restart file written by another build is refused as well.
+  {
+    const hid_t f = H5Fopen(restart.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t g = H5Gopen2(f, "/restart", H5P_DEFAULT);
+    H5Adelete(g, "solver.time");
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const double t = 1e-4;
+    const hid_t a = H5Acreate2(g, "solver.time", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_DOUBLE, &t);
+    H5Aclose(a);
+    H5Adelete(g, "run.version");
+    H5Sclose(space), H5Gclose(g), H5Fclose(f);
+  }
+  std::ofstream(log, std::ios::trunc).close();
+  EXPECT_EQ(run({"run", "--resume", h5.string(), "-q"}, log), 2);
+  EXPECT_NE(read_text(log).find("resume with the build that started the run"), std::string::npos)
+      << read_text(log);
+  EXPECT_EQ(last_frame(h5), frame_before);
 }
 
 }  // namespace
