@@ -78,15 +78,28 @@ void Solver<D>::evaluate_forces() {
     term_seconds_[q] += seconds_since(t0);
   }
   // Core: momentum with the total stress (Gray et al. 2001 eq. 2.7),
-  //   dv_i/dt = sum_j m_j (sigma_i B_i^T / rho_i^2 + sigma_j B_j^T / rho_j^2) . grad_i W_ij,
-  // B the kernel-gradient correction where the scene uses it (see terms/elasticity.hpp), else I.
+  //   dv_i/dt = sum_j m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) . grad_i W_ij,
+  // where the scene uses the kernel-gradient correction B (terms/elasticity.hpp) split as
+  //   sigma_i / rho_i^2  ->  S_i B_i^T / rho_i^2 - p_i / rho_i^2 I      (sigma = -p I + S)
+  // The deviator pairs with the stress rate, which uses the corrected gradient; the mean stress
+  // pairs with the continuity equation, which does not. Each part is the adjoint of the rate that
+  // changes its energy, so the pair is energy-consistent; and the pressure, which dominates under
+  // strong compression and release, keeps the plain form that stays robust there (with B on the
+  // pressure, 3-5 km/s impacts drove a released particle's density through zero).
   // The per-particle factor is formed once, not once per pair.
   const bool corrected = !p_.gradient_correction.empty();
   scaled_stress_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
-    const MatD<D> s = p_.stress[i].template topLeftCorner<D, D>() / (p_.rho[i] * p_.rho[i]);
-    scaled_stress_[i] = corrected ? MatD<D>(s * p_.gradient_correction[i].transpose()) : s;
+    const double rho2 = p_.rho[i] * p_.rho[i];
+    const MatD<D> s = p_.stress[i].template topLeftCorner<D, D>() / rho2;
+    if (!corrected) {
+      scaled_stress_[i] = s;
+      continue;
+    }
+    const double mean = p_.stress[i].trace() / 3.0 / rho2;  // -p / rho^2 of the carried stress
+    const MatD<D> dev = s - mean * MatD<D>::Identity();
+    scaled_stress_[i] = dev * p_.gradient_correction[i].transpose() + mean * MatD<D>::Identity();
   }
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {

@@ -32,7 +32,7 @@ struct Particles {
   // Optional: deviatoric stress and rate ("elasticity").
   std::vector<Mat3> S, dS;
   // Optional: kernel-gradient correction B_i, recomputed at every force evaluation ("corrected"
-  // velocity gradient). Continuity, stress rate and momentum all use grad W corrected by it.
+  // velocity gradient). The stress rate and the deviatoric part of the momentum sweep use it.
   std::vector<MatD<D>> gradient_correction;
   // Optional: artificial stress tensor ("artificial_stress").
   std::vector<Mat3> R;

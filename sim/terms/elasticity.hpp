@@ -7,9 +7,10 @@
 // Optional kernel-gradient correction (Bonet & Lok 1999; Randles & Libersky 1996): grad_i W_ij becomes
 // B_i^T grad_i W_ij with B_i = ((1/rho_i) sum_j m_j (x_j - x_i) (x) grad_i W_ij)^-1, which makes grad v
 // exact for linear velocity fields (rigid rotation gives no strain rate even at free surfaces).
-// Energy consistency needs the same corrected gradient in the continuity equation and, as its
-// adjoint, in the momentum equation (sigma_i B_i^T / rho_i^2 + sigma_j B_j^T / rho_j^2): this term
-// computes B_i at each force evaluation and the other two read it. The momentum pair stays
+// Energy consistency needs the adjoint of this gradient in the momentum equation's deviatoric
+// part (S_i B_i^T / rho_i^2 + S_j B_j^T / rho_j^2; the stress power is S : grad v, S traceless);
+// the pressure part stays paired with the plain continuity equation (sim/solver.cpp). This term
+// computes B_i at each force evaluation and the momentum sweep reads it. The momentum pair stays
 // antisymmetric, so linear momentum is still conserved exactly.
 #include <Eigen/Eigenvalues>
 
