@@ -20,6 +20,7 @@ struct AnalyzeArgs {
   std::vector<double> impact_direction{0.0, -1.0, 0.0};
   analysis::AnalysisOptions options;
   std::optional<double> link_length;
+  std::optional<std::string> mass_column, damage_column;
   bool no_plots = false;
 };
 
@@ -34,6 +35,8 @@ ExitCode run(AnalyzeArgs& a) {
     analysis::ReadOptions read;
     read.time = a.time;
     read.frame = a.frame;
+    read.mass_column = a.mass_column;
+    read.damage_column = a.damage_column;
     const auto loaded = analysis::load_snapshot(a.input, read, a.initial_speed, a.options.impact_direction);
     if (!loaded.note.empty()) std::cerr << "sphfrac analyze: note: " << loaded.note << "\n";
     const auto result = analysis::analyze_loaded(loaded, a.options);
@@ -66,6 +69,11 @@ void register_analyze(CLI::App& app, ExitCode& code) {
       ->excludes(t);
   cmd->add_option("-o,--out", args->out, "output directory (default: <input stem>-analysis)");
   auto& o = args->options;
+  cmd->add_option(
+      "--mass-column", args->mass_column,
+      "CSV/LAMMPS column holding the mass (default: mass; a LAMMPS peri dump's mass is the density)");
+  cmd->add_option("--damage-column", args->damage_column,
+                  "CSV/LAMMPS column holding the damage (default: damage, else c_damage)");
   cmd->add_option("--damage-threshold", o.link.damage_threshold,
                   "damage at or above which a particle is debris")
       ->capture_default_str()

@@ -580,6 +580,15 @@ std::optional<std::size_t> damage_column(const Columns& c, const ReadOptions& op
                    fmt::format("damage column '{}' (ReadOptions::damage_column) not found", name));
 }
 
+// The mass column: the one ReadOptions::mass_column names (which must exist), else "mass".
+std::optional<std::size_t> mass_column(const Columns& c, const ReadOptions& opt, const std::string& file,
+                                       const std::string& where) {
+  if (!opt.mass_column) return c.find({"mass"});
+  const std::string name = lower(*opt.mass_column);
+  if (auto it = c.index.find(name); it != c.index.end()) return it->second;
+  throw InputError(file, where, fmt::format("mass column '{}' (ReadOptions::mass_column) not found", name));
+}
+
 // 2D when asked, or when every z is the same; then z and vz are set to 0 as ParticleSet expects.
 void settle_dim(ParticleSet& p, std::optional<int> forced, bool has_z) {
   const bool flat =
@@ -611,7 +620,8 @@ ParticleSet read_csv(const std::string& file, const ReadOptions& opt) {
       L.y = require(cols, {"y"}, file, where);
       L.vx = require(cols, {"vx"}, file, where);
       L.vy = require(cols, {"vy"}, file, where);
-      L.mass = require(cols, {"mass"}, file, where);
+      L.mass = mass_column(cols, opt, file, where);
+      if (!L.mass) throw InputError(file, where, "missing required column 'mass'");
       L.z = cols.find({"z"});
       if (L.z) L.vz = require(cols, {"vz"}, file, where);
       L.damage = damage_column(cols, opt, file, where);
@@ -724,7 +734,7 @@ ParticleSet read_lammps(const std::string& file, const ReadOptions& opt) {
   L.vx = require(cols, {"vx"}, file, head);
   L.vy = require(cols, {"vy"}, file, head);
   L.vz = cols.find({"vz"});
-  L.mass = cols.find({"mass"});
+  L.mass = mass_column(cols, opt, file, head);
   L.type = cols.find({"type"});
   if (!L.mass && (!L.type || opt.type_mass.empty()))
     throw InputError(file, head, "missing required column 'mass' (or 'type' with ReadOptions::type_mass)");

@@ -18,7 +18,10 @@ struct ReadOptions {
   std::optional<int> frame;         ///< or this snapshot index (negative counts from the end); default: last
   std::map<int, double> type_mass;  ///< LAMMPS: mass per atom type when there is no mass column
   std::optional<std::string> damage_column;  ///< LAMMPS/CSV: column holding damage (default damage, c_damage)
-  std::optional<int> dim;                    ///< LAMMPS/CSV: force 2 or 3 (default: 2 if all z are equal)
+  /// LAMMPS/CSV: column holding the mass (default mass). LAMMPS atom_style peri stores the density
+  /// in "mass", so a peridynamic dump carries the mass as a variable, e.g. v_mass.
+  std::optional<std::string> mass_column;
+  std::optional<int> dim;  ///< LAMMPS/CSV: force 2 or 3 (default: 2 if all z are equal)
 };
 
 enum class InputFormat { kSphfracHdf5, kCsv, kLammpsDump };

@@ -152,6 +152,29 @@ TEST_F(ReadParticlesTest, LammpsMassColumnTimeItemAndDamageColumn) {
   expect_input_error(path, "damage column 'nope'", opt);
 }
 
+// LAMMPS atom_style peri writes the density as "mass": the mass then comes from a named column.
+TEST_F(ReadParticlesTest, MassColumnNamedByOption) {
+  const std::string dump = write("peri.lammpstrj",
+                                 "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n2\n"
+                                 "ITEM: BOX BOUNDS ss ss ff\n0 1\n0 1\n-0.5 0.5\n"
+                                 "ITEM: ATOMS id type x y z vx vy vz mass v_mass2d c_damage\n"
+                                 "1 1 0 0 0 1 0 0 2300 0.0092 0.25\n2 1 1 0 0 2 0 0 2300 0.0093 1\n");
+  ReadOptions opt;
+  EXPECT_EQ(read_particles(dump, opt).mass, (std::vector<double>{2300.0, 2300.0}));
+  opt.mass_column = "V_MASS2D";  // case-insensitive, like every column name
+  const auto p = read_particles(dump, opt);
+  EXPECT_EQ(p.dim, 2);
+  EXPECT_EQ(p.mass, (std::vector<double>{0.0092, 0.0093}));
+  EXPECT_EQ(p.damage, (std::vector<double>{0.25, 1.0}));
+  opt.mass_column = "v_nope";
+  expect_input_error(dump, "mass column 'v_nope'", opt);
+
+  const std::string csv = write("m.csv", "x,y,vx,vy,m_kg\n0,0,0,0,0.5\n1,0,0,0,0.25\n");
+  expect_input_error(csv, "missing required column 'mass'");
+  opt.mass_column = "m_kg";
+  EXPECT_EQ(read_particles(csv, opt).mass, (std::vector<double>{0.5, 0.25}));
+}
+
 TEST_F(ReadParticlesTest, BadHdf5IsRejected) {
   const std::string truncated = write_run("truncated.h5");
   fs::resize_file(truncated, fs::file_size(truncated) / 2);
