@@ -46,6 +46,8 @@ RESULTS=$OUT/times.tsv
 : > "$RESULTS"
 MPIRUN=(mpirun --allow-run-as-root --bind-to none -np 2)
 
+commit=$(git rev-parse --short HEAD)
+git diff --quiet HEAD -- sim analysis cli bench scripts cases 2> /dev/null || commit="$commit (with uncommitted changes)"
 load_start=$(uptime)
 date_start=$(date -u '+%Y-%m-%d %H:%M:%S UTC')
 t_bench0=$(date +%s.%N)
@@ -135,7 +137,7 @@ for n in $ANALYZE_SIZES; do
     j=$dir/summary.json
     sizes=$(awk -F, 'NR > 1 && $3 == 1 { print $2 }' "$dir/fragments.csv" | top3)
     singles=$(awk -F, 'NR > 1 && $2 == 1 { k++ } END { print k + 0 }' "$dir/fragments.csv")
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$n" "sphfrac analyze, $src $([[ $src == sphfrac ]] && echo run || echo dump)" \
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$n" "sphfrac analyze, $([[ $src == sphfrac ]] && echo "sphfrac run" || echo "LAMMPS dump")" \
       "$(jq -r .input.particle_count "$j")" "$(jq -r .fragment_count "$j")" "$sizes" \
       "$(jq -r .largest_fragment_mass_fraction "$j")" "$(jq -r .debris_mass_fraction "$j")" "$singles" \
       "$(jq -r .mean_damage "$j")" "$(jq -r .thresholds.link_length "$j")" >> "$ANALYSIS"
@@ -167,8 +169,6 @@ load_end=$(uptime)
 bench_minutes=$(awk -v a="$t_bench0" -v b="$(now)" 'BEGIN { printf "%.1f", (b - a) / 60 }')
 
 # ------------------------------------------------------------------ the document
-commit=$(git rev-parse --short HEAD)
-git diff --quiet HEAD -- sim analysis cli bench scripts cases 2> /dev/null || commit="$commit (with uncommitted changes)"
 lmp -h > "$OUT/lmp-help.txt" 2>&1 || true
 lmp_version=$(awk -F' - ' '/^Large-scale/ { $1 = ""; sub(/^ - /, ""); print; exit }' OFS=' - ' "$OUT/lmp-help.txt")
 cpu=$(lscpu | awk -F: '/Model name/ { gsub(/^ +/, "", $2); print $2; exit }')
