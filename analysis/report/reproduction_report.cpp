@@ -67,10 +67,8 @@ const std::map<std::string, std::string>& reasons() {
        "for the shapes that crack early. Until 2026-12-15 the corrected velocity gradient entered the stress "
        "rate but not the momentum equation, which overstated the elastic energy where the correction matters "
        "(free surfaces, corners); with the energy-consistent pair now in place the square's peak fell from "
-       "62 % "
-       "to 33 % and the disc's from 60 % to 57 % (docs/validation.md), so the disc's excess over the paper "
-       "is "
-       "not that artefact."},
+       "62 % to 27 % and the disc's from 60 % to 58 % (docs/validation.md), so the disc's excess over the "
+       "paper is not that artefact."},
       {"loading_duration",
        "Ours is the time the elastic energy stays above 5 % of its peak, from the time series; the paper's "
        "was read off its figure. The 5 % level is a choice: a lower level lengthens ours."},

@@ -200,7 +200,7 @@ TEST(CantileverPlate, PeriodConvergesToThinPlateTheory) {
   EXPECT_TRUE(std::isfinite(p)) << "periods not monotone in resolution";
   EXPECT_REL("Richardson-limit period / thin-plate theory", T_inf, T_theory, 0.05);
   // The finest run itself: within 10 %. This is the known disagreement (docs/validation.md): the
-  // SPH plate is too soft, by 7.6 % at 14 particles across, converging at about first order
+  // SPH plate is too soft, by 6.3 % at 14 particles across, converging at about first order
   // (11 % before the corrected gradient was made energy-consistent, when this bound was 15 %).
   EXPECT_REL("period at the finest resolution / theory", c.period, T_theory, 0.10);
 }

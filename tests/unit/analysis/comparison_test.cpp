@@ -25,7 +25,7 @@ TEST(Comparison, RowsHoldOursAndThePapersValues) {
   opt.reference = analysis::reference_from_speed(100.0, opt.impact_direction);
   auto r = analysis::analyze(p, opt);
   analysis::attach_history(r, {{0, 1e-4, 2e-4, 3e-4}, {10, 3, 4, 4.5}, {0, 4, 0.1, 0}, {0, 0.4, 0.6, 0.65}});
-  const std::vector<analysis::ComparedRun> runs{{"disc", r}, {"other", r}};
+  const std::vector<analysis::ComparedRun> runs{{"disc", r, {}, 0, {}}, {"other", r, {}, 0, {}}};
   const auto rows = analysis::comparison_rows(runs);
   const auto row = [&](const std::string& key) {
     for (const auto& x : rows)
