@@ -20,6 +20,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "sim/io/hdf5_support.hpp"
+
 namespace analysis {
 namespace {
 
@@ -159,53 +161,10 @@ std::size_t choose_snapshot(const std::string& file, std::size_t count, const st
 
 // ---------------------------------------------------------------- sphfrac HDF5 run file
 
-constexpr hid_t kInvalid = -1;
-
-class Hid {  // owns one HDF5 identifier
- public:
-  using Closer = herr_t (*)(hid_t);
-  Hid(hid_t id, Closer close) : id_(id), close_(close) {}
-  Hid(Hid&& o) noexcept : id_(std::exchange(o.id_, kInvalid)), close_(o.close_) {}
-  Hid& operator=(Hid&&) = delete;
-  ~Hid() {
-    if (id_ >= 0) close_(id_);
-  }
-  operator hid_t() const { return id_; }
-
- private:
-  hid_t id_;
-  Closer close_;
-};
-
-// HDF5 prints its error stack to stderr by default; we report failures as InputError instead.
-class SilenceHdf5 {
- public:
-  SilenceHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~SilenceHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  SilenceHdf5(const SilenceHdf5&) = delete;
-  SilenceHdf5& operator=(const SilenceHdf5&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-std::string hdf5_reason() {  // outermost and innermost messages of HDF5's error stack
-  std::vector<std::string> msgs;
-  H5Ewalk2(
-      H5E_DEFAULT, H5E_WALK_DOWNWARD,
-      [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
-        static_cast<std::vector<std::string>*>(out)->emplace_back(e->desc ? e->desc : "");
-        return 0;
-      },
-      &msgs);
-  H5Eclear2(H5E_DEFAULT);
-  if (msgs.empty()) return "unknown HDF5 error";
-  return msgs.size() == 1 ? msgs.front() : msgs.front() + " (" + msgs.back() + ")";
-}
+// The HDF5 handle, silencer and error text shared with the run writer.
+using sim::io::hdf5_reason;
+using sim::io::Hid;
+using sim::io::SilenceHdf5;
 
 class RunFile {
  public:
@@ -358,7 +317,8 @@ class RunFile {
   std::vector<std::string> strings(hid_t obj, bool is_attr, const std::string& where,
                                    const char* name) const {
     const std::string w = is_attr ? where + (where == "/" ? "" : "/") + "@" + name : where;
-    Hid attr(is_attr ? make(H5Aopen(obj, name, H5P_DEFAULT), w, "cannot open") : kInvalid, H5Aclose);
+    Hid attr(is_attr ? make(H5Aopen(obj, name, H5P_DEFAULT), w, "cannot open") : sim::io::kInvalidHid,
+             H5Aclose);
     const hid_t src = is_attr ? hid_t(attr) : obj;
     Hid type(make(is_attr ? H5Aget_type(src) : H5Dget_type(src), w, "type"), H5Tclose);
     Hid space(make(is_attr ? H5Aget_space(src) : H5Dget_space(src), w, "dataspace"), H5Sclose);
