@@ -377,6 +377,11 @@ class RunFile {
   std::vector<std::string> frame_groups() const {
     Hid frames(make(H5Gopen2(file_, "/frames", H5P_DEFAULT), "/frames", "missing"), H5Gclose);
     auto names = link_names(frames, "/frames");
+    // Only complete frames: the writer builds a frame under a staging name ("writing") and links
+    // it as its zero-padded decimal index when done; a crash can leave the staging group behind.
+    std::erase_if(names, [](const std::string& n) {
+      return n.empty() || n.find_first_not_of("0123456789") != std::string::npos;
+    });
     // Numeric order even past 999999 frames (names are zero-padded decimal indices).
     std::sort(names.begin(), names.end(),
               [](const auto& a, const auto& b) { return std::pair(a.size(), a) < std::pair(b.size(), b); });

@@ -206,6 +206,10 @@ RunWriter::RunWriter(const std::filesystem::path& h5_path, const RunInfo& info)
   Hid fapl(m.make(H5Pcreate(H5P_FILE_ACCESS), "file access list"), H5Pclose);
   // No file lock: ParaView or `sphfrac analyze` may read the frames flushed so far while the run goes on.
   m.ok(H5Pset_file_locking(fapl, false, true), "disable file locking");
+  // The 1.8 file format and later: groups keep their links in the object header (or a fractal
+  // heap) instead of the old symbol table with its local heap, whose free list a crash mid-write
+  // could leave corrupt ("bad heap free list"). Readable by HDF5 1.8 and every tool since.
+  m.ok(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "set the file format version");
   m.file =
       Hid(m.make(H5Fcreate(h5_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "cannot create HDF5 file"),
           H5Fclose);
@@ -254,6 +258,9 @@ RunWriter RunWriter::reopen(const std::filesystem::path& h5_path) {
   Hid frames(m.make(H5Gopen2(m.file, "/frames", H5P_DEFAULT), "open /frames"), H5Gclose);
   std::vector<std::string> names;
   m.ok(H5Literate(frames, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &names), "list /frames");
+  std::erase_if(names, [](const std::string& n) {  // a staging group left by a crash is not a frame
+    return n.empty() || n.find_first_not_of("0123456789") != std::string::npos;
+  });
   for (const std::string& name : names) {
     const std::string group = "/frames/" + name;
     Hid g(m.make(H5Gopen2(m.file, group.c_str(), H5P_DEFAULT), "open " + group), H5Gclose);
@@ -327,18 +334,28 @@ void RunWriter::write_frame(const Frame& frame) {
   for (const FrameField& f : frame.fields) bytes += f.data.size() * sizeof(double);
   if (!m.ts_names.empty()) bytes += m.ts_names.size() * m.ts_pending.front().size() * sizeof(double);
   m.require_room(bytes, "frame " + group);
+  // Written under a staging name and linked into place only when complete, so a reader (and a
+  // file left by a crash) never lists a half-written frame. Readers skip names that are not numbers.
+  const std::string staging = "/frames/writing";
   try {
-    Hid g(m.make(H5Gcreate2(m.file, group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create " + group),
-          H5Gclose);
-    m.attr_double(g, "time", frame.time);
-    m.attr_double(g, "time_since_contact", frame.time_since_contact);
-    m.attr_int64(g, "step", frame.step);
-    m.write_array(g, "id", group + "/id", H5T_STD_I64LE, H5T_NATIVE_INT64, frame.id.data(), n, 1);
-    for (const FrameField& f : frame.fields)
-      m.write_array(g, f.name, group + "/" + f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.data.data(), n,
-                    f.components);
+    H5Ldelete(m.file, staging.c_str(), H5P_DEFAULT);  // left by an earlier failure, if any
+    H5Eclear2(H5E_DEFAULT);
+    {
+      Hid g(m.make(H5Gcreate2(m.file, staging.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                   "create " + group),
+            H5Gclose);
+      m.attr_double(g, "time", frame.time);
+      m.attr_double(g, "time_since_contact", frame.time_since_contact);
+      m.attr_int64(g, "step", frame.step);
+      m.write_array(g, "id", group + "/id", H5T_STD_I64LE, H5T_NATIVE_INT64, frame.id.data(), n, 1);
+      for (const FrameField& f : frame.fields)
+        m.write_array(g, f.name, group + "/" + f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.data.data(), n,
+                      f.components);
+    }
+    m.ok(H5Fflush(m.file, H5F_SCOPE_GLOBAL), "flush " + group);
+    m.ok(H5Lmove(m.file, staging.c_str(), m.file, group.c_str(), H5P_DEFAULT, H5P_DEFAULT), "link " + group);
   } catch (const OutputError&) {
-    H5Ldelete(m.file, group.c_str(), H5P_DEFAULT);  // best effort: no half-written frame stays listed
+    H5Ldelete(m.file, staging.c_str(), H5P_DEFAULT);  // best effort: no half-written frame stays listed
     H5Eclear2(H5E_DEFAULT);
     throw;
   }

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <thread>
 
 #include "analysis/io/read_particles.hpp"
@@ -68,4 +69,43 @@ void stop_run_with(int sig) {
 }  // namespace
 
 TEST(CliInterrupt, SigtermEndsTheRunWithAValidFile) { stop_run_with(SIGTERM); }
+
+// kill -9 at random moments of a run that writes a frame every few steps: the file it leaves always
+// reads, up to its last complete frame (frames are linked into place only when written; the 1.8
+// file format keeps no local heap whose free list a crash could corrupt). Before both, 2 of 20
+// such kills left a file that did not read.
+TEST(CliInterrupt, KillDuringFrameWritesLeavesAReadableFile) {
+  const fs::path dir = fs::temp_directory_path() / ("sphfrac_kill_frames_" + std::to_string(::getpid()));
+  const std::string scene = std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml";
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> ms(100, 700);
+  int killed = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::fflush(stdout);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      std::freopen("/dev/null", "w", stdout);
+      std::freopen("/dev/null", "w", stderr);
+      ::execl(SPHFRAC_BINARY, SPHFRAC_BINARY, "run", scene.c_str(), "-o", dir.c_str(), "-q", "--set",
+              "target_count=300", "--set", "time.end=2e-4", "--set", "output.every=2e-6",
+              "--checkpoint-every", "-1", nullptr);
+      ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status)) ++killed;
+    const std::string h5 = (dir / "disc.h5").string();
+    if (!fs::exists(h5)) continue;                  // killed before the file was created
+    const auto meta = analysis::read_run_meta(h5);  // throws (fails the test) if it does not read
+    if (meta.frames.empty()) continue;
+    EXPECT_GT(analysis::read_particles(h5).size(), 100u) << "trial " << trial;
+  }
+  EXPECT_GT(killed, 4);  // most trials really were killed mid-run
+  fs::remove_all(dir);
+}
 TEST(CliInterrupt, SigintEndsTheRunWithAValidFile) { stop_run_with(SIGINT); }
