@@ -8,10 +8,10 @@
 // port of this case). Thin-plate theory in plane strain (our 2D model: the plate
 // is infinitely wide out of plane, so the bending stiffness is D = E H^3 / (12 (1 - nu^2))):
 //   omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)),   T = 2 pi / omega = 0.2541 s.
-// Measured: the period from the zero crossings of the tip velocity at 8, 10 and 14 particles
+// Measured: the period from the zero crossings of the tip velocity at 10, 14 and 20 particles
 // across H, its observed order of convergence and Richardson limit, and that the motion's energy
-// never grows. The SPH plate is too soft at these resolutions (docs/validation.md): the test
-// asserts the converged period, not the single-resolution one, against the 5 % bound.
+// never grows. The SPH plate is too soft at coarse resolution and converges at about first order
+// (docs/validation.md): the 5 % bound holds at 20 particles across (4.3 %) and for the limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,10 +40,10 @@ double mode_shape(double x) {
   return (M * (std::cos(k * x) - std::cosh(k * x)) - N * (std::sin(k * x) - std::sinh(k * x))) / Q;
 }
 
-std::vector<int> resolutions() {  // particles across H; SPHFRAC_CANTILEVER_ACROSS="8,10,14" overrides
+std::vector<int> resolutions() {  // particles across H; SPHFRAC_CANTILEVER_ACROSS="10,14,20" overrides
   std::vector<int> n;
   const char* env = std::getenv("SPHFRAC_CANTILEVER_ACROSS");
-  for (std::string s = env ? env : "8,10,14"; !s.empty();) {
+  for (std::string s = env ? env : "10,14,20"; !s.empty();) {
     const auto c = s.find(',');
     n.push_back(std::atoi(s.substr(0, c).c_str()));
     s = c == std::string::npos ? "" : s.substr(c + 1);
@@ -199,10 +199,9 @@ TEST(CantileverPlate, PeriodConvergesToThinPlateTheory) {
   // the three-point extrapolation carries a few per cent of its own.
   EXPECT_TRUE(std::isfinite(p)) << "periods not monotone in resolution";
   EXPECT_REL("Richardson-limit period / thin-plate theory", T_inf, T_theory, 0.05);
-  // The finest run itself: within 10 %. This is the known disagreement (docs/validation.md): the
-  // SPH plate is too soft, by 6.3 % at 14 particles across, converging at about first order
-  // (11 % before the corrected gradient was made energy-consistent, when this bound was 15 %).
-  EXPECT_REL("period at the finest resolution / theory", c.period, T_theory, 0.10);
+  // The finest run itself, at the resolution the bound is stated for (20 across by
+  // default): within 5 % of thin-plate theory (measured 4.3 %; 6.3 % at 14 across, 9.5 % at 10).
+  EXPECT_REL("period at the finest resolution / theory", c.period, T_theory, 0.05);
 }
 
 }  // namespace
