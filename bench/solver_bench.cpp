@@ -32,7 +32,8 @@ void BM_PaperDiscStep(benchmark::State& state) {
   state.counters["pairs/s"] =
       benchmark::Counter(double(solver->pairs().pairs()) * double(steps), benchmark::Counter::kIsRate);
   const auto& nl = solver->pairs();
-  const double pair_bytes = double(nl.pairs()) * (sizeof(std::uint32_t) + 2 * sizeof(sim::Vec<2>) + 2 * sizeof(double));
+  const double pair_bytes =
+      double(nl.pairs()) * (sizeof(std::uint32_t) + 2 * sizeof(sim::Vec<2>) + 2 * sizeof(double));
   state.counters["bytes/particle"] = (double(solver->particles().bytes()) + pair_bytes) / n;
   const auto after = solver->time_by_part();
   double total = 0;

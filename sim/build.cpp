@@ -1,7 +1,8 @@
 #include "sim/build.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "sim/geometry/lattice.hpp"
 #include "sim/geometry/shapes.hpp"
@@ -28,7 +29,8 @@ Particles<D> make_particles(const Scene& scene) {
   for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
     const BodyConfig& body = scene.bodies[b];
     const auto pts = fill_body(body, D, scene.spacing);
-    if (pts.empty()) throw SceneError(scene.source, fmt::format("bodies.{}", b), body.name, "body has no particles");
+    if (pts.empty())
+      throw SceneError(scene.source, fmt::format("bodies.{}", b), body.name, "body has no particles");
     const int mat = scene.material_index(body.material);
     const MaterialConfig& mc = scene.materials[mat];
     // Mass from the exact shape area so the body's total mass is right whatever the lattice.
@@ -95,7 +97,8 @@ static std::unique_ptr<Term<D>> make_damage(const Scene& scene, const Particles<
       body_volume += v;
       if (fc.mode == "threshold") flaws_of[i].push_back(weakest_flaw_strain(k, fc.m, v));
     }
-    if (fc.mode == "weibull") assign_weibull_flaws(members, body_volume, k, fc.m, scene.seed * 1000003ULL + b, flaws_of);
+    if (fc.mode == "weibull")
+      assign_weibull_flaws(members, body_volume, k, fc.m, scene.seed * 1000003ULL + b, flaws_of);
   }
   FlawSet flaws = pack_flaws(std::move(flaws_of));
   bool any_list = false;
@@ -116,10 +119,12 @@ std::vector<std::unique_ptr<Term<D>>> make_terms(const Scene& scene, const Parti
   // rate is computed before contact; the rest are independent sweeps.
   if (scene.has_term("damage")) terms.push_back(make_damage<D>(scene, p));
   if (scene.has_term("continuity")) terms.push_back(std::make_unique<Continuity<D>>());
-  if (scene.has_term("elasticity")) terms.push_back(std::make_unique<Elasticity<D>>(scene.elasticity.velocity_gradient != "standard"));
+  if (scene.has_term("elasticity"))
+    terms.push_back(std::make_unique<Elasticity<D>>(scene.elasticity.velocity_gradient != "standard"));
   if (scene.has_term("artificial_viscosity"))
     terms.push_back(std::make_unique<ArtificialViscosity<D>>(scene.viscosity, scene.time.cfl));
-  if (scene.has_term("artificial_stress")) terms.push_back(std::make_unique<ArtificialStress<D>>(scene.artificial_stress));
+  if (scene.has_term("artificial_stress"))
+    terms.push_back(std::make_unique<ArtificialStress<D>>(scene.artificial_stress));
   if (scene.has_term("plate_contact")) {
     double modulus = 0;
     for (const auto& mc : scene.materials) modulus = std::max(modulus, Material::from(mc).p_wave_modulus());

@@ -48,8 +48,8 @@ CrackOrientation crack_orientation(const ParticleSet& s, const Eigen::Vector3d& 
   }
 
   for (const auto& [angle, m] : angle_mass)
-    o.mass_share_by_angle[std::min(kCrackAngleBins - 1, static_cast<int>(angle / (90.0 / kCrackAngleBins)))] +=
-        m / cracked;
+    o.mass_share_by_angle[std::min(kCrackAngleBins - 1,
+                                   static_cast<int>(angle / (90.0 / kCrackAngleBins)))] += m / cracked;
   std::sort(angle_mass.begin(), angle_mass.end());
   double acc = 0;
   for (const auto& [angle, m] : angle_mass) {

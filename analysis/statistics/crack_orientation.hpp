@@ -21,10 +21,10 @@ struct CrackOrientation {
   double damage_threshold = 0;
   std::size_t cracked_particles = 0;
   double cracked_mass_fraction = 0;
-  std::optional<double> axis_angle_deg;  ///< major axis to the impact axis, 0..90 deg
-  double elongation = 0;                 ///< 1 - minor / major second moment
+  std::optional<double> axis_angle_deg;                       ///< major axis to the impact axis, 0..90 deg
+  double elongation = 0;                                      ///< 1 - minor / major second moment
   std::array<double, kCrackAngleBins> mass_share_by_angle{};  ///< seen from the contact point
-  std::optional<double> median_angle_deg;                      ///< mass-weighted, seen from the contact point
+  std::optional<double> median_angle_deg;                     ///< mass-weighted, seen from the contact point
 };
 
 /// `contact` is the first contact point; `impact_direction` points into the plate.

@@ -4,9 +4,8 @@
 // Stable for a Lipschitz g: the round-off in P+ (~ eps |S| / (l+ - l-)) is multiplied by
 // g(l+) - g(l-), itself of order l+ - l-. The damage policy and the artificial stress use it on
 // every particle every step, where a general eigen solver costs several times more.
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 namespace sim {
 

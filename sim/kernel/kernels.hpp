@@ -13,8 +13,10 @@ template <int D>
 struct WendlandC2 {
   static constexpr double support_factor = 2.0;
   static constexpr double norm(double h) {
-    if constexpr (D == 2) return 7.0 / (4.0 * std::numbers::pi * h * h);
-    else return 21.0 / (16.0 * std::numbers::pi * h * h * h);
+    if constexpr (D == 2)
+      return 7.0 / (4.0 * std::numbers::pi * h * h);
+    else
+      return 21.0 / (16.0 * std::numbers::pi * h * h * h);
   }
   double w(double r, double h) const {
     const double q = r / h;
@@ -35,8 +37,10 @@ template <int D>
 struct CubicSpline {
   static constexpr double support_factor = 2.0;
   static constexpr double norm(double h) {
-    if constexpr (D == 2) return 10.0 / (7.0 * std::numbers::pi * h * h);
-    else return 1.0 / (std::numbers::pi * h * h * h);
+    if constexpr (D == 2)
+      return 10.0 / (7.0 * std::numbers::pi * h * h);
+    else
+      return 1.0 / (std::numbers::pi * h * h * h);
   }
   double w(double r, double h) const {
     const double q = r / h;

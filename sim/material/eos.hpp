@@ -15,7 +15,8 @@ struct LinearEos {
   double sound_speed(double /*rho*/) const { return std::sqrt(bulk / rho0); }
   /// The density at which the EOS gives pressure p.
   double density(double p) const { return std::max(rho0 + p * rho0 / bulk, kMinDensityRatio * rho0); }
-  /// Stored energy per unit mass, u(rho) = int_rho0^rho p / rho'^2 drho' = c0^2 (ln r + 1/r - 1), r = rho/rho0.
+  /// Stored energy per unit mass, u(rho) = int_rho0^rho p / rho'^2 drho' = c0^2 (ln r + 1/r - 1), r =
+  /// rho/rho0.
   double energy(double rho) const {
     const double r = rho / rho0;
     return bulk / rho0 * (std::log(r) + 1.0 / r - 1.0);
@@ -30,7 +31,8 @@ struct MurnaghanEos {
   double density(double p) const {
     return rho0 * std::max(std::pow(std::max(1.0 + n * p / bulk, 0.0), 1.0 / n), kMinDensityRatio);
   }
-  /// u(rho) = int p / rho'^2 drho' = K / (n rho0) ((r^(n-1) - 1) / (n - 1) + 1/r - 1) (n = 1: the linear EOS).
+  /// u(rho) = int p / rho'^2 drho' = K / (n rho0) ((r^(n-1) - 1) / (n - 1) + 1/r - 1) (n = 1: the linear
+  /// EOS).
   double energy(double rho) const {
     const double r = rho / rho0;
     const double a = std::abs(n - 1.0) < 1e-12 ? std::log(r) : (std::pow(r, n - 1.0) - 1.0) / (n - 1.0);

@@ -17,15 +17,19 @@ struct Material {
     m.rho0 = c.density;
     m.bulk = c.bulk_modulus;
     m.shear = c.shear_modulus;
-    if (c.eos == "murnaghan") m.eos = MurnaghanEos{c.density, c.bulk_modulus, c.murnaghan_n};
-    else m.eos = LinearEos{c.density, c.bulk_modulus};
+    if (c.eos == "murnaghan")
+      m.eos = MurnaghanEos{c.density, c.bulk_modulus, c.murnaghan_n};
+    else
+      m.eos = LinearEos{c.density, c.bulk_modulus};
     return m;
   }
-  double p_wave_modulus() const { return bulk + 4.0 * shear / 3.0; }                    ///< K + 4G/3
-  double young() const { return 9.0 * bulk * shear / (3.0 * bulk + shear); }           ///< E
+  double p_wave_modulus() const { return bulk + 4.0 * shear / 3.0; }          ///< K + 4G/3
+  double young() const { return 9.0 * bulk * shear / (3.0 * bulk + shear); }  ///< E
   double poisson() const { return (3.0 * bulk - 2.0 * shear) / (2.0 * (3.0 * bulk + shear)); }
-  double longitudinal_speed() const { return std::sqrt(p_wave_modulus() / rho0); }     ///< c_L
-  double pressure(double rho) const { return std::visit([&](const auto& e) { return e.pressure(rho); }, eos); }
+  double longitudinal_speed() const { return std::sqrt(p_wave_modulus() / rho0); }  ///< c_L
+  double pressure(double rho) const {
+    return std::visit([&](const auto& e) { return e.pressure(rho); }, eos);
+  }
   double sound_speed(double rho) const {
     return std::visit([&](const auto& e) { return e.sound_speed(rho); }, eos);
   }

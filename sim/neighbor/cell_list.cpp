@@ -57,7 +57,8 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
     // Minimum image needs every neighbour's nearest copy to be its only copy inside the radius.
     if (box_.periodic[a] && extent < 2.0 * radius)
       throw std::invalid_argument("periodic box axis " + std::to_string(a) + " is " + std::to_string(extent) +
-                                  " m wide, less than twice the search radius " + std::to_string(radius) + " m");
+                                  " m wide, less than twice the search radius " + std::to_string(radius) +
+                                  " m");
     ncell[a] = std::max<long>(1, static_cast<long>(extent / radius));
     if (!box_.periodic[a]) ncell[a] = std::min<long>(ncell[a] + 1, 1 << 20);
     cell[a] = box_.periodic[a] ? extent / ncell[a] : radius;
@@ -104,8 +105,10 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
       int k = 0;
       for (long o = -1; o <= 1; ++o) {
         long cc = c[a] + o;
-        if (box_.periodic[a]) cc = (cc % ncell[a] + ncell[a]) % ncell[a];
-        else if (cc < 0 || cc >= ncell[a]) continue;
+        if (box_.periodic[a])
+          cc = (cc % ncell[a] + ncell[a]) % ncell[a];
+        else if (cc < 0 || cc >= ncell[a])
+          continue;
         bool seen = false;
         for (int q = 0; q < k; ++q) seen |= axis_cells[a][q] == cc;
         if (!seen) axis_cells[a][k++] = cc;
@@ -162,8 +165,10 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
   const std::size_t n = x.size();
   const double support2 = kernel.support() * kernel.support();
   auto separation = [&](std::size_t i, std::uint32_t j) -> Vec<D> {
-    if constexpr (Periodic) return box.wrap(x[i] - x[j]);
-    else return x[i] - x[j];
+    if constexpr (Periodic)
+      return box.wrap(x[i] - x[j]);
+    else
+      return x[i] - x[j];
   };
   out.offset.assign(n + 1, 0);
   // Pass 1: count the candidates inside the support.
@@ -192,8 +197,10 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
 template <int D>
 void fill_pairs(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, const PeriodicBox<D>& box,
                 const PairIndex& candidates, NeighborList<D>& out) {
-  if (box.any()) fill_pairs_impl<D, true>(x, kernel, box, candidates, out);
-  else fill_pairs_impl<D, false>(x, kernel, box, candidates, out);
+  if (box.any())
+    fill_pairs_impl<D, true>(x, kernel, box, candidates, out);
+  else
+    fill_pairs_impl<D, false>(x, kernel, box, candidates, out);
 }
 
 template <int D>
@@ -218,10 +225,10 @@ void brute_force_neighbors(const std::vector<Vec<D>>& x, const Kernel<D>& kernel
 
 template class CellList<2>;
 template class CellList<3>;
-template void fill_pairs<2>(const std::vector<Vec<2>>&, const Kernel<2>&, const PeriodicBox<2>&, const PairIndex&,
-                            NeighborList<2>&);
-template void fill_pairs<3>(const std::vector<Vec<3>>&, const Kernel<3>&, const PeriodicBox<3>&, const PairIndex&,
-                            NeighborList<3>&);
+template void fill_pairs<2>(const std::vector<Vec<2>>&, const Kernel<2>&, const PeriodicBox<2>&,
+                            const PairIndex&, NeighborList<2>&);
+template void fill_pairs<3>(const std::vector<Vec<3>>&, const Kernel<3>&, const PeriodicBox<3>&,
+                            const PairIndex&, NeighborList<3>&);
 template void brute_force_neighbors<2>(const std::vector<Vec<2>>&, const Kernel<2>&, const PeriodicBox<2>&,
                                        NeighborList<2>&);
 template void brute_force_neighbors<3>(const std::vector<Vec<3>>&, const Kernel<3>&, const PeriodicBox<3>&,
