@@ -21,19 +21,6 @@ namespace {
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 
-// `s` as a TOML basic string, so that any folder name given to -o reaches output.dir unchanged.
-std::string toml_string(const std::string& s) {
-  std::string q = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    if (c < 0x20 || c == 0x7f)
-      q += fmt::format("\\u{:04x}", c);
-    else
-      q += static_cast<char>(c);
-  }
-  return q + "\"";
-}
-
 void install_stop_handlers() {
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
@@ -73,7 +60,7 @@ int run_command(const RunArgs& a) {
   } else
     try {
       auto overrides = a.overrides;
-      if (!a.out_dir.empty()) overrides.push_back("output.dir=" + toml_string(a.out_dir));
+      if (!a.out_dir.empty()) overrides.push_back("output.dir=" + sim::toml_string(a.out_dir));
       scene = sim::load_scene(a.scene, overrides);
     } catch (const sim::SceneError& e) {
       std::cerr << "sphfrac run: bad scene: " << e.what() << "\n";

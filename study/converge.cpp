@@ -26,15 +26,6 @@ struct PlannedRun {
   fs::path h5, record;  ///< the run file and its record (wall time, steps, resolved scene)
 };
 
-std::string toml_string(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
-
 void check(const ConvergeOptions& o) {
   if (o.spacings.empty() == o.counts.empty())
     throw std::invalid_argument("give either --spacings or --counts (a list of at least two)");
@@ -63,8 +54,8 @@ std::vector<PlannedRun> plan(const ConvergeOptions& o, const std::vector<std::ui
         ov.push_back(fmt::format("target_count={}", o.counts[k]));
       }
       ov.push_back(fmt::format("seed={}", seed));
-      ov.push_back("output.dir=" + toml_string(runs_dir.string()));
-      ov.push_back("output.name=" + toml_string(r.name));
+      ov.push_back("output.dir=" + sim::toml_string(runs_dir.string()));
+      ov.push_back("output.name=" + sim::toml_string(r.name));
       r.scene = sim::load_scene(o.scene, ov);
       r.h5 = runs_dir / (r.name + ".h5");
       r.record = runs_dir / (r.name + ".run.json");

@@ -16,15 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string toml_string(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
-
 // Markdown table cells must not contain '|' or newlines.
 std::string cell(std::string s) {
   for (auto& c : s)
@@ -173,8 +164,8 @@ StabilityResult run_stability(const StabilityOptions& o) {
     std::vector<std::string> ov;
     if (o.small) ov = c.small;
     ov.insert(ov.end(), o.overrides.begin(), o.overrides.end());
-    ov.push_back("output.dir=" + toml_string(runs.string()));
-    ov.push_back("output.name=" + toml_string(p.name));
+    ov.push_back("output.dir=" + sim::toml_string(runs.string()));
+    ov.push_back("output.name=" + sim::toml_string(p.name));
     p.scene = sim::load_scene((base / c.file).string(), ov);
     plan.push_back(std::move(p));
   }

@@ -811,4 +811,16 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   return parse_scene(buf.str(), path, overrides);
 }
 
+std::string toml_string(const std::string& s) {
+  std::string q = "\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    if (c < 0x20 || c == 0x7f)
+      q += fmt::format("\\u{:04x}", c);
+    else
+      q += static_cast<char>(c);
+  }
+  return q + "\"";
+}
+
 }  // namespace sim

@@ -16,6 +16,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 Scene parse_scene(const std::string& toml_text, const std::string& source_name,
                   const std::vector<std::string>& overrides = {});
 
+/// `s` as a TOML basic string (quoted and escaped), for building a "key=value" override from any
+/// text, e.g. a folder name.
+std::string toml_string(const std::string& s);
+
 /// Output field names a scene may request in output.fields.
 const std::vector<std::string>& known_output_fields();
 

@@ -226,6 +226,13 @@ TEST(SceneToml, ResolvedTextRoundTrips) {
   EXPECT_EQ(again.bodies[0].clamp.size(), 1u);
 }
 
+TEST(SceneToml, TomlStringOverrideKeepsAnyText) {
+  // Quotes, backslashes, control characters and spaces reach the scene unchanged.
+  const std::string name = "run \"a\"\\b\tc\n";
+  const sim::Scene s = sim::parse_scene(valid_scene(), kFile, {"output.name=" + sim::toml_string(name)});
+  EXPECT_EQ(s.output.name, name);
+}
+
 TEST(SceneToml, ThreeDimensionalSceneUsesCubicLattice) {
   std::string t = edit(minimal_scene(), "spacing", "dimension = 3\nspacing");
   t = edit(t, "shape = \"disc\"", "shape = \"sphere\"\ncenter = [0, 0, 0.1]");
