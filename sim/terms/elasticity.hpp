@@ -30,7 +30,8 @@ inline Mat3 jaumann_stress_rate(const Mat3& S, const Mat3& L, double shear_modul
 /// three equations share it):
 /// - the moment matrix's smallest singular value is below this: a collinear or one-sided
 ///   neighbourhood (splash, a fragment of a few particles). On a lattice (h = 1.5 dx) it is 1.0
-///   inside, 0.50 at a straight free edge, 0.34 in a two-row strip, 0.25 at a square corner.
+///   inside, 0.50 at a straight free edge, 0.25 at a square corner
+///   (GradientCorrection.MomentMatrixOnALatticeInsideAtEdgesAndCorners).
 inline constexpr double kMinCorrectionSingularValue = 0.2;
 /// - the particle is fully cracked: its neighbourhood spans an open crack, across which the field
 ///   is not linear. Correcting there fed energy into the debris of the paper disc late in the run

@@ -38,6 +38,27 @@ TEST(GradientCorrection, ExactForLinearFieldsAtEdgesAndCorners) {
   EXPECT_GT(standard, 0.1);  // the free edges of the uncorrected sum (why the correction exists)
 }
 
+TEST(GradientCorrection, MomentMatrixOnALatticeInsideAtEdgesAndCorners) {
+  // The values the B_i = I threshold (kMinCorrectionSingularValue) is chosen against: the moment
+  // matrix's smallest singular value is about 1 inside, 1/2 at a straight edge, 1/4 at a corner.
+  auto scene = elastic_scene(0.001, {"continuity", "elasticity"}, {rectangle(0, 0, 0.02, 0.02)});
+  auto solver = sim::build_solver<2>(scene);
+  const auto& p = solver->particles();
+  auto smin_at = [&](double x, double y) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if ((p.x[i] - sim::Vec<2>(x, y)).norm() < (p.x[best] - sim::Vec<2>(x, y)).norm()) best = i;
+    return sim::smallest_singular_value<2>(p.gradient_correction[best].inverse());
+  };
+  const double inside = smin_at(0, 0), edge = smin_at(0, -0.01), corner = smin_at(-0.01, -0.01);
+  std::printf("moment matrix smallest singular value: inside %.3f, edge %.3f, corner %.3f\n", inside, edge,
+              corner);
+  EXPECT_NEAR(inside, 1.0, 0.02);
+  EXPECT_NEAR(edge, 0.5, 0.02);
+  EXPECT_NEAR(corner, 0.25, 0.02);
+  EXPECT_GT(corner, sim::kMinCorrectionSingularValue);  // corners are still corrected
+}
+
 TEST(GradientCorrection, IdentityForACollinearNeighbourhood) {
   // A single row of particles: the moment matrix has rank one, so B would blow up.
   auto scene = elastic_scene(0.001, {"continuity", "elasticity"}, {rectangle(0, 0, 0.02, 0.001)});
