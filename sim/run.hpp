@@ -31,7 +31,8 @@ struct RunOptions {
   /// Restart data (RUN.restart.h5, see sim/io/restart_file.hpp) is written at the start, then
   /// whenever this many wall seconds have passed since the last (0: after every step; < 0: neither),
   /// and always when stop_requested ends the run. A run that completes removes it.
-  double checkpoint_every = 300;
+  double checkpoint_every =
+      -1;  ///< off for library callers (studies, tests); `sphfrac run` passes --checkpoint-every (300)
 };
 
 /// Why a run stopped early: the SolverError's fields (see sim/solver.hpp).
