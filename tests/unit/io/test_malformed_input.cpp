@@ -12,6 +12,7 @@
 
 #include "analysis/io/read_particles.hpp"
 #include "sim/io/run_writer.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/support/temp_dir_test.hpp"
 
 namespace fs = std::filesystem;
@@ -50,20 +51,7 @@ class MalformedInput : public testing_support::TempDirTest {
   }
 };
 
-// The call throws InputError whose message names the file and contains `reason`.
-void expect_input_error(const std::string& path, const std::string& reason, const ReadOptions& opt = {}) {
-  try {
-    read_particles(path, opt);
-    ADD_FAILURE() << path << ": no exception, expected '" << reason << "'";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(e.file(), path);
-    EXPECT_NE(msg.find(fs::path(path).filename().string()), std::string::npos) << msg;
-    EXPECT_NE(msg.find(reason), std::string::npos) << "expected '" << reason << "' in: " << msg;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << path << ": wrong exception type: " << e.what();
-  }
-}
+using testing_support::expect_input_error;
 
 // Reading either succeeds with a valid set or throws InputError; anything else fails the test.
 void expect_valid_or_input_error(const std::string& path, const ReadOptions& opt, const std::string& trace) {
