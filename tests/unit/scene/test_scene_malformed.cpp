@@ -9,6 +9,7 @@
 #include <random>
 
 #include "sim/scene/scene_toml.hpp"
+#include "tests/support/scene_error.hpp"
 
 namespace {
 
@@ -23,27 +24,10 @@ std::string scene() {
          "[[bodies]]\nmaterial = \"glass\"\nshape = \"disc\"\nradius = 0.05\n[time]\nend = 1e-3\n";
 }
 
-std::string edit(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << "test bug: '" << from << "' not in scene";
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
-
+using testing_support::edit;
 void expect_error(const std::string& text, const std::string& key, const std::string& reason,
                   const std::vector<std::string>& overrides = {}) {
-  try {
-    sim::parse_scene(text, kFile, overrides);
-    ADD_FAILURE() << "no SceneError; expected key '" << key << "' reason '" << reason << "'";
-  } catch (const sim::SceneError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(e.file, kFile);
-    EXPECT_EQ(e.key, key) << msg;
-    EXPECT_NE(msg.find(kFile), std::string::npos) << msg;
-    EXPECT_NE(msg.find(reason), std::string::npos) << "expected '" << reason << "' in: " << msg;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-  }
+  testing_support::expect_scene_error(text, kFile, key, reason, overrides);
 }
 
 // Parsing succeeds or throws SceneError; anything else fails the test.

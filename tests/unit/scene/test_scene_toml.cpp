@@ -8,6 +8,7 @@
 
 #include "sim/geometry/lattice.hpp"
 #include "sim/scene/scene_toml.hpp"
+#include "tests/support/scene_error.hpp"
 #include "tests/support/tolerance.hpp"
 
 namespace {
@@ -118,28 +119,10 @@ dir = ')" +
          out_dir() + "'\n";
 }
 
-// Replace the first occurrence of `from` (which must exist) with `to`.
-std::string edit(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << "test bug: '" << from << "' not in scene";
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
-
-// Parsing must fail with a SceneError on `key` whose message names the file, the key and `reason`.
+using testing_support::edit;
 void expect_error(const std::string& text, const std::string& key, const std::string& reason,
                   const std::vector<std::string>& overrides = {}) {
-  try {
-    sim::parse_scene(text, kFile, overrides);
-    ADD_FAILURE() << "no SceneError; expected key '" << key << "' reason '" << reason << "'";
-  } catch (const sim::SceneError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(e.file, kFile);
-    EXPECT_EQ(e.key, key) << msg;
-    EXPECT_NE(msg.find(kFile), std::string::npos) << msg;
-    EXPECT_NE(msg.find(key), std::string::npos) << msg;
-    EXPECT_NE(msg.find(reason), std::string::npos) << msg;
-  }
+  testing_support::expect_scene_error(text, kFile, key, reason, overrides);
 }
 
 TEST(SceneToml, ValidSceneParsesWithTheRightValues) {
