@@ -26,8 +26,9 @@ class ArtificialViscosity final : public Term<D> {
       Vec<D> acc = Vec<D>::Zero();
       for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
         const std::uint32_t j = nl.j[k];
-        const double vr = (p.v[i] - p.v[j]).dot(nl.dx[k]);
-        if (vr >= 0) continue;
+        // Receding pairs (v_ij . x_ij >= 0) get mu = 0, hence Pi_ij = 0 and a zero contribution:
+        // no branch, which the approach/recede pattern would mispredict.
+        const double vr = std::min((p.v[i] - p.v[j]).dot(nl.dx[k]), 0.0);
         const double mu = h * vr / (nl.r[k] * nl.r[k] + eta2h2);
         const double c_ij = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
         const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
