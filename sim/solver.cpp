@@ -1,6 +1,7 @@
 #include "sim/solver.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -161,6 +162,20 @@ std::vector<std::string> Solver<D>::limiter_names() const {
 
 template <int D>
 StepInfo Solver<D>::step() {
+  // The caller's OpenMP setting is put back afterwards, also when the step throws.
+  struct Threads {
+    int before = omp_get_max_threads();
+    explicit Threads(int n) { omp_set_num_threads(n); }
+    ~Threads() { omp_set_num_threads(before); }
+  } threads(tuner_.threads());
+  const auto start = Clock::now();
+  const StepInfo info = advance();
+  tuner_.record(std::chrono::duration<double>(Clock::now() - start).count());
+  return info;
+}
+
+template <int D>
+StepInfo Solver<D>::advance() {
   // The state that passed the last health check (copies into existing capacity: no allocation).
   const auto copy0 = std::chrono::steady_clock::now();
   for_each_evolving_field<D>([&](const char*, auto field) { last_good_.p.*field = p_.*field; });

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/thread_tuner.hpp"
 #include "sim/neighbor/neighbor_search.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/terms/term.hpp"
@@ -65,7 +66,12 @@ class Solver {
          std::unique_ptr<NeighborSearch<D>> search);
 
   /// Advance one step of the staggered leapfrog (see terms/term.hpp); returns the step taken.
+  /// Each step runs on the thread count the tuner picked (core/thread_tuner.hpp; the result does
+  /// not depend on it).
   StepInfo step();
+  /// Pin the steps' thread count (0: measure and choose, the default).
+  void set_threads(int fixed) { tuner_.pin(fixed); }
+  const ThreadTuner& thread_tuner() const { return tuner_; }
 
   const Particles<D>& particles() const { return p_; }
   Particles<D>& particles() { return p_; }
@@ -111,6 +117,7 @@ class Solver {
   Vec<D> synchronized_velocity(std::size_t i) const { return p_.v[i] + 0.5 * last_dt_ * p_.a[i]; }
 
  private:
+  StepInfo advance();  ///< the step itself, on the current thread count
   void check_health() const;
   [[noreturn]] void stop(const std::string& check, std::size_t index, const std::string& quantity,
                          const std::string& cause) const;
@@ -121,6 +128,7 @@ class Solver {
   SolverSetup<D> setup_;
   std::vector<std::unique_ptr<Term<D>>> terms_;
   std::unique_ptr<NeighborSearch<D>> search_;
+  ThreadTuner tuner_;
   NeighborList<D> pairs_;
   std::vector<MatD<D>> scaled_stress_;  ///< sigma_i B_i^T / rho_i^2 of the momentum sweep (scratch)
   double time_ = 0;

@@ -24,9 +24,10 @@ inline Vec3 to3(const Vec<D>& v) {
 }
 
 /// Loops over fewer particles run serially: below this the fork/join and barrier cost of an
-/// OpenMP region (about 15 per step) outweighs the work, and on a loaded machine a descheduled
-/// thread stalls every barrier.
-inline constexpr std::size_t kMinParallelParticles = 4096;
+/// OpenMP region (about 15 per step) outweighs the work (the paper disc's 2,029 particles still
+/// gain 1.4x from a second core). Whether a step uses more than one thread at all is measured
+/// (core/thread_tuner.hpp): on a loaded machine a descheduled thread stalls every barrier.
+inline constexpr std::size_t kMinParallelParticles = 1024;
 
 /// von Mises equivalent stress of a full 3x3 stress tensor.
 inline double von_mises(const Mat3& s) {

@@ -60,8 +60,8 @@ TEST(ElasticSolver, RigidRotationMakesOnlyCentrifugalStress) {
   double centrifugal = 0;
   const double corrected = rotation_stress("corrected", centrifugal);
   const double standard = rotation_stress("standard", centrifugal);
-  std::printf("rigid rotation, max |S| / (rho w^2 R^2): corrected %.3g, standard %.3g\n", corrected / centrifugal,
-              standard / centrifugal);
+  std::printf("rigid rotation, max |S| / (rho w^2 R^2): corrected %.3g, standard %.3g\n",
+              corrected / centrifugal, standard / centrifugal);
   EXPECT_LT(corrected, 3.0 * centrifugal);
   EXPECT_GT(standard, corrected);  // documents why the correction is the default
 }
@@ -87,6 +87,7 @@ TEST(ElasticSolver, RunToRunAndThreadCountIdentical) {
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
     auto s = sim::build_solver<2>(scene);
+    s->set_threads(threads);
     for (int k = 0; k < 100; ++k) s->step();
     return s->particles().x;
   };

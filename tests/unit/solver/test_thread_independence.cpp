@@ -17,6 +17,7 @@ sim::Particles<2> paper_disc_after(int threads, int steps) {
   const auto scene = sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml",
                                      {"target_count=5000", "output.dir=\"/tmp\""});
   auto solver = sim::build_solver<2>(scene);
+  solver->set_threads(threads);  // not the tuner's choice: this compares the two counts
   for (int k = 0; k < steps; ++k) solver->step();
   return solver->particles();
 }
