@@ -1,6 +1,8 @@
 // Solver throughput on the paper disc with all of its physics on, at three resolutions:
 // particle-steps per second, pair interactions per second, and the split of a step by part.
 // Steps are taken from the start of the impact (contact and damage active), 1 and 2 threads.
+// Measuring time is Google Benchmark's --benchmark_min_time (0.5 s unless given; scripts/performance.sh
+// passes its own), not fixed here, so that a quick smoke run can be short.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -47,8 +49,7 @@ BENCHMARK(BM_PaperDiscStep)
     ->ArgsProduct({{2029, 20000, 80000}, {1, 2}})
     ->ArgNames({"particles", "threads"})
     ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(2.0);
+    ->UseRealTime();
 
 }  // namespace
 
