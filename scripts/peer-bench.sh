@@ -30,15 +30,7 @@ PARAMS=$ROOT/bench/peers/lammps/params.awk
 SCENE=cases/paper/disc.toml
 
 # ------------------------------------------------------------------ set-up
-missing=()
-for p in lammps openmpi-bin jq; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "peer-bench: installing ${missing[*]}"
-  DEBIAN_FRONTEND=noninteractive apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+bash scripts/ensure-packages.sh peer-bench lammps openmpi-bin jq
 [[ ${PEER_NO_BUILD:-0} == 1 ]] || bash scripts/build.sh > /dev/null
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
