@@ -5,7 +5,9 @@
 
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "sim/io/output_error.hpp"
@@ -37,6 +39,7 @@ struct RunArgs {
   std::string out_dir;
   std::vector<std::string> overrides;
   bool quiet = false;
+  std::string summary_json;
 };
 
 void print_progress(const sim::RunProgress& p) {
@@ -47,6 +50,37 @@ void print_progress(const sim::RunProgress& p) {
                std::string(fill, '=').c_str(), std::string(width - fill, ' ').c_str(), 100 * frac,
                p.time * 1e3, static_cast<long long>(p.steps), eta);
   std::fflush(stderr);
+}
+
+// The summary as JSON, for scripts (scripts/performance.sh reads it with jq): counts and the wall
+// time split by what the run did, in seconds.
+void write_summary_json(const std::string& path, const sim::Scene& scene, const sim::RunSummary& s) {
+  nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+  for (const auto& [name, seconds] : s.time_by_part) parts.push_back({{"part", name}, {"seconds", seconds}});
+  nlohmann::ordered_json limiters = nlohmann::ordered_json::object();
+  for (const auto& [name, n] : s.limiter_steps) limiters[name] = n;
+  const nlohmann::ordered_json j{
+      {"scene", scene.source},
+      {"version", sim::version_string()},
+      {"particles", s.particles},
+      {"steps", s.steps},
+      {"frames", s.frames},
+      {"physical_time", s.physical_time},
+      {"wall_seconds", s.wall_seconds},
+      {"setup_seconds", s.setup_seconds},
+      {"step_seconds", s.step_seconds},
+      {"health_seconds", s.health_seconds},
+      {"frame_seconds", s.frame_seconds},
+      {"row_seconds", s.row_seconds},
+      {"checkpoint_seconds", s.checkpoint_seconds},
+      {"time_by_part", parts},
+      {"limiter_steps", limiters},
+      {"energy_drift", s.energy_drift},
+      {"interrupted", s.interrupted},
+  };
+  std::ofstream out(path);
+  out << j.dump(2) << "\n";
+  if (!out) throw sim::io::OutputError(path, "the run summary could not be written");
 }
 
 int run_command(const RunArgs& a) {
@@ -93,11 +127,20 @@ int run_command(const RunArgs& a) {
       parts += fmt::format(" {} {:.0f} %,", name, 100 * seconds / std::max(s.wall_seconds, 1e-9));
     if (!parts.empty()) parts.pop_back();
     std::cout << "  wall time by part:" << parts << " (the rest: output and diagnostics)\n";
+    const double per_step = s.step_seconds / std::max<double>(1, s.steps);
+    const double per_frame = s.frame_seconds / std::max(1, s.frames);
+    std::cout << fmt::format(
+        "  wall time: start-up {:.3f} s, steps {:.3f} s ({:.3g} ms a step, health checks {:.0f} %), frames "
+        "{:.3f} s ({:.3g} ms a frame = {:.2g} steps), time-series rows {:.3f} s, restart data {:.3f} s\n",
+        s.setup_seconds, s.step_seconds, 1e3 * per_step,
+        100 * s.health_seconds / std::max(s.step_seconds, 1e-9), s.frame_seconds, 1e3 * per_frame,
+        per_frame / std::max(per_step, 1e-12), s.row_seconds, s.checkpoint_seconds);
     if (s.first_contact)
       std::cout << fmt::format(
           "  first plate contact at t = {:.4g} ms; max penetration {:.3g} of the spacing\n",
           *s.first_contact * 1e3, s.max_penetration / s.spacing);
     std::cout << "  output: " << s.h5.string() << " (" << s.frames << " frames), " << s.xdmf.string() << "\n";
+    if (!a.summary_json.empty()) write_summary_json(a.summary_json, scene, s);
     if (s.interrupted) {
       const int sig = g_stop_signal;
       std::cerr << fmt::format(
@@ -140,6 +183,8 @@ void register_run(CLI::App& app, ExitCode& code) {
                   "Write restart data at the start and every this many wall seconds (0: every step; "
                   "negative: only when stopped by SIGINT/SIGTERM)")
       ->capture_default_str();
+  cmd->add_option("--summary-json", args->summary_json,
+                  "Also write the run's summary (counts, wall time by part, in seconds) to this JSON file");
   cmd->callback([args, &code]() { code = run_command(*args); });
 }
 

@@ -80,6 +80,9 @@ template <int D>
 RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState* resume) {
   using clock = std::chrono::steady_clock;
   const auto wall0 = clock::now();
+  const auto seconds_since = [](clock::time_point t0) {
+    return std::chrono::duration<double>(clock::now() - t0).count();
+  };
   const std::string stem =
       scene.output.name.empty() ? std::filesystem::path(scene.source).stem().string() : scene.output.name;
   const std::filesystem::path h5 = std::filesystem::path(scene.output.dir) / (stem + ".h5");
@@ -106,12 +109,17 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     io::restore_run_file(h5);  // only now: restart data that does not fit leaves RUN.h5 as it was
   }
   const auto* plate = dynamic_cast<const PlateContact<D>*>(solver->term("plate_contact"));
+  // The solver's clocks already hold its set-up (the first neighbour search and forces): the
+  // summary's split by part counts the steps only, set-up is setup_seconds.
+  const auto parts_at_setup = solver->time_by_part();
+  const double health_at_setup = solver->health_seconds();
 
   std::filesystem::create_directories(scene.output.dir);
   io::RunInfo info{
       scene.toml_text,  scene.source,           D, scene.spacing, solver->setup().kernel.h, scene.seed,
       version_string(), solver->limiter_names()};
   io::RunWriter writer = resume ? io::RunWriter::reopen(h5) : io::RunWriter(h5, info);
+  const double setup_seconds = seconds_since(wall0);
 
   // Frame schedule: start, every `every`, end; `times` count from first contact when a plate is on.
   std::set<double> targets{scene.time.end};
@@ -127,20 +135,32 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   auto contact_time = [&]() { return plate && plate->first_contact() ? *plate->first_contact() : 0.0; };
 
   RunSummary s;
+  s.setup_seconds = setup_seconds;
   s.particles = solver->particles().size();
   s.initial_energy = solver->initial_energy();
   s.min_dt = std::numeric_limits<double>::infinity();
   StepInfo last{0, "none"};
+  // Output is timed on its own so that a frame's cost can be set against a step's (issue 6: a frame
+  // costs less than a few steps).
   auto write_row = [&]() {
+    const auto t0 = clock::now();
     auto row = solver->diagnostics(last);
     row.insert(row.begin() + 1, {"time_since_contact", solver->time() - contact_time()});
     writer.append_timeseries(row);
+    s.row_seconds += seconds_since(t0);
   };
   double last_frame_time = -1;
   auto write_frame = [&]() {
+    const auto t0 = clock::now();
     writer.write_frame(io::make_frame<D>(*solver, scene.output.fields, solver->time() - contact_time()));
     ++s.frames;
     last_frame_time = solver->time();
+    s.frame_seconds += seconds_since(t0);
+  };
+  auto close_writer = [&]() {
+    const auto t0 = clock::now();
+    writer.close();
+    s.frame_seconds += seconds_since(t0);
   };
   // Restart data: the solver's state and this loop's own (frames written, step statistics). A
   // checkpoint that cannot be written (disk full) is reported and the run goes on: the previous
@@ -148,6 +168,11 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   auto last_checkpoint = clock::now();
   auto checkpoint = [&]() {
     last_checkpoint = clock::now();
+    struct AddTime {  // on every way out, including the warning below
+      double& to;
+      clock::time_point t0 = clock::now();
+      ~AddTime() { to += std::chrono::duration<double>(clock::now() - t0).count(); }
+    } timed{s.checkpoint_seconds};
     try {
       writer.flush();  // the rows and frames so far are in the file the restart data copies
       io::RestartState st;
@@ -181,14 +206,17 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     if (!contact_times_added && plate && plate->first_contact()) add_contact_times(*plate->first_contact());
     const auto next = targets.upper_bound(solver->time() * (1 + 1e-12));
     solver->set_stop(next == targets.end() ? scene.time.end : *next);
+    const auto step0 = clock::now();
     if (!step_or_stop(*solver, last, s, opt, [&] {
+          s.step_seconds += seconds_since(step0);
           if (solver->time() > last_frame_time) write_frame();  // the last good state, never the bad one
-          writer.close();
+          close_writer();
           // Resuming would meet the same failure (the run is deterministic): no restart data.
           std::error_code ignored;
           std::filesystem::remove(io::restart_path(h5), ignored);
         }))
       break;
+    s.step_seconds += seconds_since(step0);
     ++s.limiter_steps[last.limiter];
     if (last.criterion_dt <
         s.min_dt) {  // what the criteria allowed: a step clipped to a frame time says nothing
@@ -218,7 +246,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
                        std::chrono::duration<double>(clock::now() - wall0).count()});
     }
   }
-  if (!s.stopped) writer.close();
+  if (!s.stopped) close_writer();
   if (!s.stopped && !s.interrupted)
     std::filesystem::remove(io::restart_path(h5));  // complete: nothing to resume
   const auto final_row = solver->diagnostics(last);
@@ -235,7 +263,9 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   s.max_penetration = plate ? plate->max_overlap() : 0.0;
   if (plate) s.first_contact = plate->first_contact();
   s.time_by_part = solver->time_by_part();
-  s.health_seconds = solver->health_seconds();
+  for (std::size_t q = 0; q < s.time_by_part.size() && q < parts_at_setup.size(); ++q)
+    s.time_by_part[q].second -= parts_at_setup[q].second;
+  s.health_seconds = solver->health_seconds() - health_at_setup;
   s.wall_seconds = std::chrono::duration<double>(clock::now() - wall0).count();
   return s;
 }

@@ -49,7 +49,13 @@ struct RunSummary {
   std::int64_t steps = 0;
   int frames = 0;
   double wall_seconds = 0;
-  double health_seconds = 0;  ///< of wall_seconds: the solver's health checks and last-good copy
+  double health_seconds = 0;  ///< of step_seconds: the solver's health checks and last-good copy
+  // wall_seconds split by what the run loop does (the small rest: the loop's own bookkeeping)
+  double setup_seconds = 0;       ///< scene to solver, output file created
+  double step_seconds = 0;        ///< inside Solver::step (the solver's parts: time_by_part)
+  double frame_seconds = 0;       ///< writing frames (including the first and the last) and closing
+  double row_seconds = 0;         ///< diagnostics and time-series rows
+  double checkpoint_seconds = 0;  ///< writing restart data
   double physical_time = 0;
   double end_time = 0, spacing = 0;  ///< the scene's, for messages
   double initial_energy = 0, final_energy = 0, contact_work = 0;
