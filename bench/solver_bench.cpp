@@ -21,6 +21,7 @@ void BM_PaperDiscStep(benchmark::State& state) {
   omp_set_num_threads(threads);
   const auto scene = sim::load_scene(kDisc, {"target_count=" + std::to_string(count)});
   auto solver = sim::build_solver<2>(scene);
+  solver->set_threads(threads);                 // the count asked for, not the tuner's choice
   for (int k = 0; k < 20; ++k) solver->step();  // into contact
   const auto before = solver->time_by_part();
   std::int64_t steps = 0;

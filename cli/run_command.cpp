@@ -1,5 +1,6 @@
 // `sphfrac run SCENE [-o DIR] [--set key=value ...]`: run a scene, show progress, print a summary.
 #include <fmt/format.h>
+#include <omp.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -40,6 +41,7 @@ struct RunArgs {
   std::vector<std::string> overrides;
   bool quiet = false;
   std::string summary_json;
+  int threads = 0;
 };
 
 void print_progress(const sim::RunProgress& p) {
@@ -73,6 +75,7 @@ void write_summary_json(const std::string& path, const sim::Scene& scene, const 
       {"frame_seconds", s.frame_seconds},
       {"row_seconds", s.row_seconds},
       {"checkpoint_seconds", s.checkpoint_seconds},
+      {"parallel_steps", s.parallel_steps},
       {"time_by_part", parts},
       {"limiter_steps", limiters},
       {"energy_drift", s.energy_drift},
@@ -102,6 +105,7 @@ int run_command(const RunArgs& a) {
     }
   sim::RunOptions opt;
   opt.checkpoint_every = a.checkpoint_every;
+  opt.threads = a.threads;
   install_stop_handlers();
   opt.stop_requested = [] { return g_stop_signal != 0; };
   const bool tty = isatty(fileno(stderr));
@@ -135,6 +139,10 @@ int run_command(const RunArgs& a) {
         s.setup_seconds, s.step_seconds, 1e3 * per_step,
         100 * s.health_seconds / std::max(s.step_seconds, 1e-9), s.frame_seconds, 1e3 * per_frame,
         per_frame / std::max(per_step, 1e-12), s.row_seconds, s.checkpoint_seconds);
+    std::cout << fmt::format("  threads: {} of the steps on {} threads, the rest on one ({})\n",
+                             fmt::format("{:.0f} %", 100.0 * s.parallel_steps / std::max<double>(1, s.steps)),
+                             a.threads > 0 ? a.threads : omp_get_max_threads(),
+                             a.threads > 0 ? "--threads" : "measured step by step: the faster count");
     if (s.first_contact)
       std::cout << fmt::format(
           "  first plate contact at t = {:.4g} ms; max penetration {:.3g} of the spacing\n",
@@ -182,6 +190,11 @@ void register_run(CLI::App& app, ExitCode& code) {
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
                   "Write restart data at the start and every this many wall seconds (0: every step; "
                   "negative: only when stopped by SIGINT/SIGTERM)")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads,
+                  "OpenMP threads of every step (default 0: each step measured between one thread and "
+                  "OMP_NUM_THREADS or all cores, the faster kept; the result is the same either way)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--summary-json", args->summary_json,
                   "Also write the run's summary (counts, wall time by part, in seconds) to this JSON file");

@@ -108,6 +108,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
           restart, fmt::format("its time {} s is past the scene's end {} s", solver->time(), scene.time.end));
     io::restore_run_file(h5);  // only now: restart data that does not fit leaves RUN.h5 as it was
   }
+  solver->set_threads(opt.threads);
   const auto* plate = dynamic_cast<const PlateContact<D>*>(solver->term("plate_contact"));
   // The solver's clocks already hold its set-up (the first neighbour search and forces): the
   // summary's split by part counts the steps only, set-up is setup_seconds.
@@ -266,6 +267,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   for (std::size_t q = 0; q < s.time_by_part.size() && q < parts_at_setup.size(); ++q)
     s.time_by_part[q].second -= parts_at_setup[q].second;
   s.health_seconds = solver->health_seconds() - health_at_setup;
+  s.parallel_steps = solver->thread_tuner().parallel_steps();
   s.wall_seconds = std::chrono::duration<double>(clock::now() - wall0).count();
   return s;
 }

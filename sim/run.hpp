@@ -33,6 +33,9 @@ struct RunOptions {
   /// and always when stop_requested ends the run. A run that completes removes it.
   double checkpoint_every =
       -1;  ///< off for library callers (studies, tests); `sphfrac run` passes --checkpoint-every (300)
+  /// OpenMP threads of every step; 0: measured step by step between 1 and the OpenMP maximum
+  /// (sim/core/thread_tuner.hpp). The result is the same either way.
+  int threads = 0;
 };
 
 /// Why a run stopped early: the SolverError's fields (see sim/solver.hpp).
@@ -51,11 +54,12 @@ struct RunSummary {
   double wall_seconds = 0;
   double health_seconds = 0;  ///< of step_seconds: the solver's health checks and last-good copy
   // wall_seconds split by what the run loop does (the small rest: the loop's own bookkeeping)
-  double setup_seconds = 0;       ///< scene to solver, output file created
-  double step_seconds = 0;        ///< inside Solver::step (the solver's parts: time_by_part)
-  double frame_seconds = 0;       ///< writing frames (including the first and the last) and closing
-  double row_seconds = 0;         ///< diagnostics and time-series rows
-  double checkpoint_seconds = 0;  ///< writing restart data
+  double setup_seconds = 0;         ///< scene to solver, output file created
+  double step_seconds = 0;          ///< inside Solver::step (the solver's parts: time_by_part)
+  double frame_seconds = 0;         ///< writing frames (including the first and the last) and closing
+  double row_seconds = 0;           ///< diagnostics and time-series rows
+  double checkpoint_seconds = 0;    ///< writing restart data
+  std::int64_t parallel_steps = 0;  ///< steps that ran on more than one thread
   double physical_time = 0;
   double end_time = 0, spacing = 0;  ///< the scene's, for messages
   double initial_energy = 0, final_energy = 0, contact_work = 0;
