@@ -15,11 +15,14 @@ namespace sim {
 
 class ThreadTuner {
  public:
-  /// `fixed` > 0 pins the count; 0 chooses between 1 and the OpenMP maximum (OMP_NUM_THREADS).
-  explicit ThreadTuner(int fixed = 0) { pin(fixed); }
+  /// `fixed` > 0 pins the count; 0 chooses between 1 and `most` (default: the OpenMP maximum,
+  /// OMP_NUM_THREADS or all cores).
+  explicit ThreadTuner(int fixed = 0, int most = omp_get_max_threads()) : available_(std::max(1, most)) {
+    pin(fixed);
+  }
   void pin(int fixed) {
     fixed_ = fixed;
-    most_ = fixed > 0 ? fixed : std::max(1, omp_get_max_threads());
+    most_ = fixed > 0 ? fixed : available_;
     current_ = most_;
     phase_ = Phase::measure_current;
     window_steps_ = 0;
@@ -79,7 +82,7 @@ class ThreadTuner {
   enum class Phase { measure_current, measure_other, run };
   static constexpr int kWindow = 8;         ///< steps measured per candidate
   static constexpr int kFirstRun = 256;     ///< steps before the next probe
-  static constexpr int kLongestRun = 8192;  ///< probes at least this often
+  static constexpr int kLongestRun = 2048;  ///< probes at least this often
   static constexpr double kBetter = 0.95;   ///< the other count must be 5 % faster to win
   static constexpr double kWorse = 1.5;     ///< this much slower than when chosen: probe now
   int other() const { return current_ == 1 ? most_ : 1; }
@@ -92,7 +95,7 @@ class ThreadTuner {
     skip_ = 1;
   }
 
-  int fixed_ = 0, most_ = 1, current_ = 1;
+  int available_ = 1, fixed_ = 0, most_ = 1, current_ = 1;
   Phase phase_ = Phase::measure_current;
   int window_steps_ = 0, skip_ = 0, run_steps_ = kFirstRun, ran_ = 0;
   double window_seconds_ = 0, mean_current_ = 0, reference_ = 0;
