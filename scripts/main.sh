@@ -7,10 +7,11 @@ bash scripts/build.sh
 SPHFRAC=${BUILD_DIR:-build}/cli/sphfrac
 OUT=${OUT:-results/paper}
 mkdir -p "$OUT"
-# The three runs are independent: run them side by side (each is serial below 4,096 particles).
+# The three runs are independent: run them side by side, one thread each (three runs already
+# keep both cores busy; the result does not depend on the thread count).
 pids=()
 for shape in disc annulus square; do
-  "$SPHFRAC" run "cases/paper/$shape.toml" -o "$OUT" > "$OUT/$shape.log" 2>&1 &
+  "$SPHFRAC" run "cases/paper/$shape.toml" -o "$OUT" --threads 1 > "$OUT/$shape.log" 2>&1 &
   pids+=($!)
 done
 status=0

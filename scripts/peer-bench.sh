@@ -191,8 +191,9 @@ above), and that affects both codes (their runs alternate, each repetition runs 
 
 - **sphfrac**: \`OMP_NUM_THREADS=T build/cli/sphfrac run $SCENE --set target_count=N
   --set time.end=END --set output.every=0 --set 'output.times=[]'\` (the paper case, all its
-  physics; frames only at the start and the end). Below 4,096 particles sphfrac runs serial
-  whatever T (docs/performance.md). Its time step is adaptive (CFL 0.3, damage and force limits).
+  physics; frames only at the start and the end). Below 1,024 particles sphfrac runs serial
+  whatever T; above, each step runs on one thread or T, whichever it measured faster
+  (sim/core/thread_tuner.hpp). Its time step is adaptive (CFL 0.3, damage and force limits).
 - **LAMMPS**: \`lmp -in bench/peers/lammps/disc.in -var ...\` on 1 core, \`${MPIRUN[*]} lmp ...\` on 2
   (MPI ranks; the Debian build has no OPENMP package). Bond-based PMB, a one-layer slab for
   plane strain, fixed step 0.8 x the Silling-Askari bound. For example, 20,000 particles:

@@ -97,6 +97,7 @@ def run_median($name):
      frame_steps: ([$r[] | (.frame_seconds / .frames) / (.step_seconds / .steps)] | median),
      output_share: ([$r[] | (.frame_seconds + .row_seconds) / .wall_seconds * 100] | median),
      setup: ([$r[].setup_seconds] | median),
+     threaded: ([$r[] | (.parallel_steps // 0) / .steps * 100] | median),
      # ms per step of each part of the run, the solver's parts first
      parts: ([$r[0].time_by_part[].part] as $names
              | [$names[] as $p
@@ -113,12 +114,12 @@ def whole_runs($names): [$names[] | run_median(.) | select(. != null)];
 def physical($t): if $t >= 1e-4 then ($t * 1e3 | s3) + " ms" else ($t * 1e6 | s3) + " µs" end;
 
 def runs_table($names):
-  "| run | particles | physical time | steps | frames | wall (process, median) | min – max | particle-steps / s (whole run) | particle-steps / s (steps only) | peak RSS | RSS / particle |",
-  "|---|---|---|---|---|---|---|---|---|---|---|",
+  "| run | particles | physical time | steps | frames | wall (process, median) | min – max | particle-steps / s (whole run) | particle-steps / s (steps only) | steps threaded | peak RSS | RSS / particle |",
+  "|---|---|---|---|---|---|---|---|---|---|---|---|",
   (whole_runs($names)[] as $m
    | [$m.run, ($m.particles | commas), physical($m.physical_time), ($m.steps | commas),
       ($m.frames | tostring), ($m.wall | s3) + " s", ($m.wall_min | s3) + " – " + ($m.wall_max | s3) + " s",
-      ($m.rate | mega), ($m.step_rate | mega), ($m.rss_kib / 1024 | s3) + " MiB",
+      ($m.rate | mega), ($m.step_rate | mega), ($m.threaded | pct), ($m.rss_kib / 1024 | s3) + " MiB",
       ($m.rss_kib / $m.particles | s3) + " KiB"]
    | row);
 

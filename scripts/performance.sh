@@ -201,7 +201,8 @@ $quick_note
 
 \`$BUILD_DIR/bench/sphfrac_bench_solver --benchmark_repetitions=$REPS --benchmark_min_time=$MIN_TIME\`
 (bench/solver_bench.cpp): steps of the paper disc just after contact (20 steps in), measured on
-the wall clock. Below 4,096 particles every loop runs on one thread whatever the thread count.
+the wall clock, on the thread count given (pinned, not tuned). Below 1,024 particles every loop
+runs on one thread whatever the count.
 Pairs per particle is the Verlet pair list's length over the particle count (each pair once);
 bytes per particle counts the particle arrays and the pair list, not the rest of the process.
 
@@ -218,7 +219,8 @@ $(section speedup_table)
 ## Whole runs (\`sphfrac run\`)
 
 \`sphfrac run $SCENE -q --checkpoint-every -1 --summary-json ...\` ($medians), on
-${RUN_THREADS:-$(nproc)} OpenMP threads (RUN_THREADS; by default all cores, as a user runs it). Restart
+up to ${RUN_THREADS:-$(nproc)} OpenMP threads (RUN_THREADS; by default all cores, as a user runs it: each step on
+one thread or all of them, whichever \`sphfrac run\` measured faster, see the threads column). Restart
 data is off (\`--checkpoint-every -1\`) so that it does not count; a user's run writes it at the
 start and every 300 s.
 

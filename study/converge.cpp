@@ -116,8 +116,8 @@ std::vector<std::string> notes_for(const std::string& mode, std::size_t seeds) {
         "In `weibull` flaw mode every particle gets random flaws drawn from the Weibull distribution (seeded), so "
         "each resolution is an ensemble: compare the seed spread with the discretisation error.");
   n.push_back(
-      "Wall times are per run on the machine that made them, serial below 4,096 particles and OpenMP above; other "
-      "load on the machine inflates them.");
+      "Wall times are per run on the machine that made them (serial below 1,024 particles; above, each step on one "
+      "thread or all, whichever measured faster); other load on the machine inflates them.");
   return n;
 }
 

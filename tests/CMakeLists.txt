@@ -8,7 +8,9 @@ target_link_libraries(sphfrac_tests PRIVATE sphfrac_sim sphfrac_analysis sphfrac
 target_compile_definitions(sphfrac_tests PRIVATE SPHFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            SPHFRAC_BINARY="$<TARGET_FILE:sphfrac>")
 add_dependencies(sphfrac_tests sphfrac)
-gtest_discover_tests(sphfrac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# One OpenMP thread per test: ctest runs them side by side on every core already. The tests that
+# compare thread counts set theirs explicitly.
+gtest_discover_tests(sphfrac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 
 # Slow validation runs: `ctest -L validation` (see README).
 file(GLOB_RECURSE VALIDATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
