@@ -178,7 +178,18 @@ template <int D>
 StepInfo Solver<D>::advance() {
   // The state that passed the last health check (copies into existing capacity: no allocation).
   const auto copy0 = std::chrono::steady_clock::now();
-  for_each_evolving_field<D>([&](const char*, auto field) { last_good_.p.*field = p_.*field; });
+  // One parallel region for all fields (each field's loop without a barrier): element copies,
+  // the same bytes as a vector assignment.
+  const std::size_t count = p_.size();
+  for_each_evolving_field<D>(
+      [&](const char*, auto field) { (last_good_.p.*field).resize((p_.*field).size()); });
+#pragma omp parallel if (count >= kMinParallelParticles)
+  for_each_evolving_field<D>([&](const char*, auto field) {
+    const auto& from = p_.*field;
+    auto& to = last_good_.p.*field;
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < from.size(); ++i) to[i] = from[i];
+  });
   last_good_.valid = true;
   last_good_.time = time_;
   last_good_.last_dt = last_dt_;
