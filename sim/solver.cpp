@@ -130,7 +130,9 @@ template <int D>
 StepInfo Solver<D>::choose_time_step() const {
   const double h = setup_.kernel.h;
   double signal = 0, amax = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles) reduction(max : signal, amax)
+  for (std::size_t i = 0; i < n; ++i) {
     const Material& m = setup_.materials[p_.material[i]];
     const double c = std::sqrt(p_.sound_speed[i] * p_.sound_speed[i] + 4.0 * m.shear / (3.0 * m.rho0));
     signal = std::max(signal, c + synchronized_velocity(i).norm());
@@ -407,8 +409,23 @@ void Solver<D>::check_time_step(const StepInfo& info) {
 
 template <int D>
 void Solver<D>::check_health() const {
-  // Cheap: one pass over the integrated fields; stops before NaN reaches any output.
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  // Cheap: one pass over the integrated fields; stops before NaN reaches any output. The pass on
+  // the step's threads finds the first particle with a problem, the message is made for it alone
+  // (the particle a serial pass would have stopped at).
+  const std::size_t n = p_.size();
+  auto out_of_region = [&](std::size_t i) {
+    for (int a = 0; a < D; ++a)
+      if (p_.x[i][a] < region_min_[a] || p_.x[i][a] > region_max_[a]) return true;
+    return false;
+  };
+  std::size_t first = n;
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles) reduction(min : first)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = p_.x[i].allFinite() && p_.v[i].allFinite() && p_.a[i].allFinite() &&
+                        std::isfinite(p_.rho[i]) && p_.rho[i] > 0 && p_.stress[i].allFinite();
+    if (!finite || out_of_region(i)) first = std::min(first, i);
+  }
+  for (std::size_t i = first; i < n; ++i) {
     const char* bad = nullptr;
     if (!p_.x[i].allFinite())
       bad = "position";
@@ -437,17 +454,16 @@ void Solver<D>::check_health() const {
                     setup_.time.cfl, ratio);
       stop("non_finite", i, fmt::format("non-finite or non-positive {}", bad), cause);
     }
-    for (int a = 0; a < D; ++a)
-      if (p_.x[i][a] < region_min_[a] || p_.x[i][a] > region_max_[a])
-        stop("escape", i,
-             fmt::format("position outside the bounding region (start box grown by domain.escape_margin = {} "
-                         "body sizes), speed {:.4g} m/s",
-                         setup_.escape_margin, p_.v[i].norm()),
-             "the particle was ejected by a force spike (a contact or pair force the time step does not "
-             "resolve: "
-             "lower time.cfl, raise plate.stiffness_factor) or the body shattered into free-flying debris "
-             "over a "
-             "long run (raise domain.escape_margin)");
+    if (out_of_region(i))
+      stop("escape", i,
+           fmt::format("position outside the bounding region (start box grown by domain.escape_margin = {} "
+                       "body sizes), speed {:.4g} m/s",
+                       setup_.escape_margin, p_.v[i].norm()),
+           "the particle was ejected by a force spike (a contact or pair force the time step does not "
+           "resolve: "
+           "lower time.cfl, raise plate.stiffness_factor) or the body shattered into free-flying debris "
+           "over a "
+           "long run (raise domain.escape_margin)");
   }
   StepContext<D> ctx{
       const_cast<Particles<D>&>(p_), pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, last_dt_};
@@ -487,18 +503,29 @@ std::vector<std::pair<std::string, double>> Solver<D>::time_by_part() const {
 
 template <int D>
 Energies Solver<D>::energies() const {
-  Energies e;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    e.kinetic += 0.5 * p_.mass[i] * synchronized_velocity(i).squaredNorm();
+  // Each particle's terms on the step's threads, then the sums in particle order on one: the same
+  // additions in the same order whatever the thread count.
+  const std::size_t n = p_.size();
+  energy_terms_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& t = energy_terms_[i];
+    t[0] = 0.5 * p_.mass[i] * synchronized_velocity(i).squaredNorm();
     const Material& m = setup_.materials[p_.material[i]];
     const Mat3& s = p_.stress[i];
     const double pc = -s.trace() / 3.0;
     const Mat3 dev = s + pc * Mat3::Identity();
     // Volumetric part from the EOS (exact for the Murnaghan stiffening; p^2/(2K) would count 4x too
     // much at 5 km/s), deviatoric part S:S/(4G).
-    e.elastic += p_.mass[i] * m.volumetric_energy(pc);
-    if (m.shear > 0)
-      e.elastic += p_.mass[i] / p_.rho[i] * (dev.array() * dev.array()).sum() / (4.0 * m.shear);
+    t[1] = p_.mass[i] * m.volumetric_energy(pc);
+    t[2] = m.shear > 0 ? p_.mass[i] / p_.rho[i] * (dev.array() * dev.array()).sum() / (4.0 * m.shear) : 0.0;
+  }
+  Energies e;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& t = energy_terms_[i];
+    e.kinetic += t[0];
+    e.elastic += t[1];
+    if (setup_.materials[p_.material[i]].shear > 0) e.elastic += t[2];
   }
   return e;
 }

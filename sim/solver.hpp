@@ -1,6 +1,7 @@
 #pragma once
 // The time integrator and step assembly. The solver owns the particles, a neighbour search and
 // the list of terms the scene asked for; it knows no scene format and writes no files.
+#include <array>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -131,6 +132,8 @@ class Solver {
   ThreadTuner tuner_;
   NeighborList<D> pairs_;
   std::vector<MatD<D>> scaled_stress_;  ///< sigma_i B_i^T / rho_i^2 of the momentum sweep (scratch)
+  mutable std::vector<std::array<double, 3>>
+      energy_terms_;  ///< energies(): kinetic, volumetric, deviatoric (scratch)
   double time_ = 0;
   double last_dt_ = 0;  ///< previous step; v holds v_{n-1/2} = v_n - last_dt/2 a_n
   std::int64_t steps_ = 0;
