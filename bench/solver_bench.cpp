@@ -35,9 +35,7 @@ void BM_PaperDiscStep(benchmark::State& state) {
   state.counters["pairs/s"] =
       benchmark::Counter(double(solver->pairs().pairs()) * double(steps), benchmark::Counter::kIsRate);
   const auto& nl = solver->pairs();
-  const double pair_bytes =
-      double(nl.pairs()) * (sizeof(std::uint32_t) + 2 * sizeof(sim::Vec<2>) + 2 * sizeof(double));
-  state.counters["bytes/particle"] = (double(solver->particles().bytes()) + pair_bytes) / n;
+  state.counters["bytes/particle"] = double(solver->particles().bytes() + nl.bytes()) / n;
   const auto after = solver->time_by_part();
   double total = 0;
   for (std::size_t q = 0; q < after.size(); ++q) total += after[q].second - before[q].second;
@@ -46,11 +44,19 @@ void BM_PaperDiscStep(benchmark::State& state) {
   omp_set_num_threads(omp_get_num_procs());
 }
 
-BENCHMARK(BM_PaperDiscStep)
-    ->ArgsProduct({{2029, 20000, 80000}, {1, 2}})
-    ->ArgNames({"particles", "threads"})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+// A fixed window of steps per size (not Google Benchmark's "as many as fit in min_time"): the state
+// evolves step by step (the disc fragments, the pair count falls), so 1 and 2 threads, and every
+// repetition, must time the same steps to be comparable.
+void register_size(long particles, int steps) {
+  benchmark::RegisterBenchmark("BM_PaperDiscStep", BM_PaperDiscStep)
+      ->Args({particles, 1})
+      ->Args({particles, 2})
+      ->ArgNames({"particles", "threads"})
+      ->Iterations(steps)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+}
+const int kRegistered = (register_size(2029, 400), register_size(20000, 40), register_size(80000, 12), 0);
 
 }  // namespace
 

@@ -13,10 +13,9 @@
 # scripts/performance.jq from the JSON the bench and `sphfrac run --summary-json` write.
 #
 # Knobs (environment): REPS (3), QUICK=1 (a smoke run of a minute or two: REPS=1, no 80,000-particle
-# bench, shorter runs; the report says it is one), MIN_TIME (Google Benchmark's seconds per
-# measurement, 2), RUN_THREADS (OpenMP threads of the whole runs; default all cores, as a user
+# bench, shorter runs; the report says it is one), RUN_THREADS (OpenMP threads of the whole runs; default all cores, as a user
 # runs), OUT (results/performance), DOC (docs/performance.md), BUILD_DIR (build), NO_BUILD=1 (use
-# the existing build). Takes 5-15 minutes on the 2-core project machine, depending on its load
+# the existing build). Takes 3-10 minutes on the 2-core project machine, depending on its load
 # (QUICK=1: about a minute).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,14 +23,12 @@ ROOT=$PWD
 QUICK=${QUICK:-0}
 if [[ $QUICK == 1 ]]; then
   REPS=${REPS:-1}
-  MIN_TIME=${MIN_TIME:-0.3}
   BENCH_SIZES=${BENCH_SIZES:-"2029 20000"}
   MID_END=${MID_END:-4e-6}      # physical time of the 20,000-particle whole run
   LARGE_END=${LARGE_END:-6e-7}  # and of the 80,000-particle one (contact at 0.5 us)
   TERMS_END=${TERMS_END:-5e-5}  # of the term table's runs
 else
   REPS=${REPS:-3}
-  MIN_TIME=${MIN_TIME:-2}
   BENCH_SIZES=${BENCH_SIZES:-"2029 20000 80000"}
   MID_END=${MID_END:-1e-5}
   LARGE_END=${LARGE_END:-1e-6}
@@ -79,9 +76,9 @@ load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 run_solver_bench() {
   local filter
   filter="particles:($(tr ' ' '|' <<< "$BENCH_SIZES"))/"
-  progress "solver bench: $BENCH_SIZES particles x 1, 2 threads, $REPS repetitions of >= $MIN_TIME s"
+  progress "solver bench: $BENCH_SIZES particles x 1, 2 threads, $REPS repetitions"
   "$BENCH" --benchmark_filter="$filter" --benchmark_repetitions="$REPS" \
-    --benchmark_report_aggregates_only=true --benchmark_min_time="$MIN_TIME" \
+    --benchmark_report_aggregates_only=true \
     --benchmark_format=json --benchmark_out_format=json --benchmark_out="$BENCH_JSON" > "$OUT/solver-bench.log" 2>&1 \
     || { cat "$OUT/solver-bench.log"; exit 1; }
 }
@@ -199,11 +196,14 @@ $quick_note
 
 ## Solver bench (Google Benchmark)
 
-\`$BUILD_DIR/bench/sphfrac_bench_solver --benchmark_repetitions=$REPS --benchmark_min_time=$MIN_TIME\`
-(bench/solver_bench.cpp): steps of the paper disc just after contact (20 steps in), measured on
+\`$BUILD_DIR/bench/sphfrac_bench_solver --benchmark_repetitions=$REPS\`
+(bench/solver_bench.cpp): a fixed window of steps of the paper disc from just after contact (20
+steps in; 400 steps at 2,029 particles, 40 at 20,000, 12 at 80,000: the same steps on 1 and 2
+threads, since the state evolves), measured on
 the wall clock, on the thread count given (pinned, not tuned). Below 1,024 particles every loop
 runs on one thread whatever the count.
-Pairs per particle is the Verlet pair list's length over the particle count (each pair once);
+Pairs per particle is the pair list's length over the particle count at the end of the window (a
+full list: each pair is listed for both of its particles);
 bytes per particle counts the particle arrays and the pair list, not the rest of the process.
 
 $(section bench_table)

@@ -19,6 +19,12 @@ struct NeighborList {
 
   std::size_t particles() const { return offset.empty() ? 0 : offset.size() - 1; }
   std::size_t pairs() const { return j.size(); }
+  /// Bytes held (for the memory report).
+  std::size_t bytes() const {
+    return (offset.capacity() + j.capacity()) * sizeof(std::uint32_t) +
+           (dx.capacity() + grad_w.capacity()) * sizeof(Vec<D>) +
+           (r.capacity() + w.capacity()) * sizeof(double);
+  }
 };
 
 }  // namespace sim
