@@ -20,13 +20,22 @@ inline void fill_pair(NeighborList<D>& out, std::size_t k, std::uint32_t j, cons
   out.grad_w[k] = d * dw_over_r;
 }
 
+/// resize() that grows capacity by an eighth, not the library's doubling: the pair arrays are most
+/// of the memory, and a pair count that creeps up during a run would otherwise leave them with up
+/// to twice the room they need.
+template <class V>
+void fit(V& v, std::size_t n) {
+  if (n > v.capacity()) v.reserve(n + n / 8);
+  v.resize(n);
+}
+
 template <int D>
 void resize_pairs(NeighborList<D>& out, std::size_t n) {
-  out.j.resize(n);
-  out.dx.resize(n);
-  out.r.resize(n);
-  out.w.resize(n);
-  out.grad_w.resize(n);
+  fit(out.j, n);
+  fit(out.dx, n);
+  fit(out.r, n);
+  fit(out.w, n);
+  fit(out.grad_w, n);
 }
 
 }  // namespace
@@ -141,7 +150,7 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
     out.offset[i + 1] = count;
   }
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  out.j.resize(out.offset[n]);
+  fit(out.j, out.offset[n]);
   // Pass 2: fill, then put each particle's neighbours in ascending order (the canonical order).
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
