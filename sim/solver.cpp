@@ -1,7 +1,6 @@
 #include "sim/solver.hpp"
 
 #include <fmt/format.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -56,6 +55,7 @@ double seconds_since(Clock::time_point& t0) {
 
 template <int D>
 void Solver<D>::evaluate_forces() {
+  const ScopedThreads threads(tuner_.threads());
   if (term_seconds_.size() != terms_.size()) term_seconds_.assign(terms_.size(), 0.0);
   auto t0 = Clock::now();
   search_->build(p_.x, setup_.kernel, pairs_);
@@ -164,12 +164,7 @@ std::vector<std::string> Solver<D>::limiter_names() const {
 
 template <int D>
 StepInfo Solver<D>::step() {
-  // The caller's OpenMP setting is put back afterwards, also when the step throws.
-  struct Threads {
-    int before = omp_get_max_threads();
-    explicit Threads(int n) { omp_set_num_threads(n); }
-    ~Threads() { omp_set_num_threads(before); }
-  } threads(tuner_.threads());
+  const ScopedThreads threads(tuner_.threads());
   const auto start = Clock::now();
   const StepInfo info = advance();
   tuner_.record(std::chrono::duration<double>(Clock::now() - start).count());
@@ -503,6 +498,9 @@ std::vector<std::pair<std::string, double>> Solver<D>::time_by_part() const {
 
 template <int D>
 Energies Solver<D>::energies() const {
+  // Also called between steps (diagnostics): on the tuner's count too, or a one-thread run would
+  // wake, and spin, the second thread once a step.
+  const ScopedThreads threads(tuner_.threads());
   // Each particle's terms on the step's threads, then the sums in particle order on one: the same
   // additions in the same order whatever the thread count.
   const std::size_t n = p_.size();

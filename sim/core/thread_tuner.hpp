@@ -13,6 +13,19 @@
 
 namespace sim {
 
+/// Runs the OpenMP regions started in its scope on `threads` threads, and puts the caller's
+/// setting back at the end (also when an exception leaves the scope).
+class ScopedThreads {
+ public:
+  explicit ScopedThreads(int threads) : before_(omp_get_max_threads()) { omp_set_num_threads(threads); }
+  ~ScopedThreads() { omp_set_num_threads(before_); }
+  ScopedThreads(const ScopedThreads&) = delete;
+  ScopedThreads& operator=(const ScopedThreads&) = delete;
+
+ private:
+  int before_;
+};
+
 class ThreadTuner {
  public:
   /// `fixed` > 0 pins the count; 0 chooses between 1 and `most` (default: the OpenMP maximum,
