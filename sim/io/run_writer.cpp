@@ -74,6 +74,11 @@ struct RunWriter::Impl {
   std::filesystem::path h5_path, xdmf_path;
   Hid file;
   std::vector<XdmfFrame> frames;
+  std::string xdmf_grids;  // the frames' <Grid> blocks, each formatted once
+  void add_frame(XdmfFrame f) {
+    xdmf_grids += xdmf_grid_text(h5_path.filename().string(), f);
+    frames.push_back(std::move(f));
+  }
   std::vector<std::string> ts_names;            // fixed by the first row
   std::vector<std::vector<double>> ts_pending;  // per column: rows not yet in the file
   std::vector<Hid> ts_datasets;                 // created at the first write
@@ -281,7 +286,7 @@ RunWriter RunWriter::reopen(const std::filesystem::path& h5_path) {
       xf.particles = dims[0];
       if (field != "id") xf.fields.push_back({field, static_cast<int>(rank == 2 ? dims[1] : 1)});
     }
-    m.frames.push_back(std::move(xf));
+    m.add_frame(std::move(xf));
   }
   // Time series: columns in their stored order, appending after the rows already written.
   Hid series(m.make(H5Gopen2(m.file, "/timeseries", H5P_DEFAULT), "open /timeseries"), H5Gclose);
@@ -361,7 +366,7 @@ void RunWriter::write_frame(const Frame& frame) {
   }
   XdmfFrame xf{group, frame.time, n, {}};
   for (const FrameField& f : frame.fields) xf.fields.push_back({f.name, f.components});
-  m.frames.push_back(std::move(xf));
+  m.add_frame(std::move(xf));
   flush();
 }
 
@@ -405,7 +410,7 @@ void RunWriter::flush() {
   SilenceHdf5 silence;
   m.write_pending_rows();
   m.ok(H5Fflush(m.file, H5F_SCOPE_GLOBAL), "flush to disk");
-  write_xdmf(m.xdmf_path, m.h5_path.filename().string(), m.frames);
+  write_xdmf_document(m.xdmf_path, xdmf_document(m.xdmf_grids));
 }
 
 void RunWriter::close() {

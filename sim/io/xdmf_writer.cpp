@@ -69,15 +69,10 @@ std::string data_item(const std::string& h5, const std::string& dataset, std::si
 
 }  // namespace
 
-std::string xdmf_text(const std::string& h5_file_name, const std::vector<XdmfFrame>& frames) {
+std::string xdmf_grid_text(const std::string& h5_file_name, const XdmfFrame& f) {
   const std::string h5 = xml_escape(h5_file_name);
-  std::string out =
-      "<?xml version=\"1.0\" ?>\n"
-      "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-      "<Xdmf Version=\"2.0\">\n"
-      "  <Domain>\n"
-      "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const XdmfFrame& f : frames) {
+  std::string out;
+  {
     const std::size_t n = f.particles;
     const std::string name = "frame_" + f.group.substr(f.group.find_last_of('/') + 1);  // "frame_000003"
     out += fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", xml_escape(name));
@@ -100,21 +95,28 @@ std::string xdmf_text(const std::string& h5_file_name, const std::vector<XdmfFra
     }
     out += "      </Grid>\n";
   }
-  out +=
-      "    </Grid>\n"
-      "  </Domain>\n"
-      "</Xdmf>\n";
   return out;
 }
 
-void write_xdmf(const std::filesystem::path& xdmf_path, const std::string& h5_file_name,
-                const std::vector<XdmfFrame>& frames) {
+std::string xdmf_document(const std::string& grids) {
+  return "<?xml version=\"1.0\" ?>\n"
+         "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+         "<Xdmf Version=\"2.0\">\n"
+         "  <Domain>\n"
+         "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
+         grids +
+         "    </Grid>\n"
+         "  </Domain>\n"
+         "</Xdmf>\n";
+}
+
+void write_xdmf_document(const std::filesystem::path& xdmf_path, const std::string& document) {
   std::filesystem::path tmp = xdmf_path;
   tmp += ".tmp";
   {
     std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
     if (!os) throw OutputError(tmp, std::strerror(errno));
-    os << xdmf_text(h5_file_name, frames);
+    os << document;
     os.flush();
     if (!os) throw OutputError(tmp, "write failed (disk full?)");
   }

@@ -22,13 +22,16 @@ struct XdmfFrame {
   std::vector<XdmfField> fields;  ///< must include "position" (3 components): the geometry
 };
 
-/// The XDMF document for `frames`, whose datasets live in `h5_file_name` (a path relative to the
-/// .xdmf file, usually just the file name).
-std::string xdmf_text(const std::string& h5_file_name, const std::vector<XdmfFrame>& frames);
+/// One frame's <Grid> block of the XDMF document, its datasets in `h5_file_name` (a path relative
+/// to the .xdmf file, usually just the file name). A run writer keeps the blocks of the frames
+/// written so far, so an update formats only the new frame (formatting every frame again at each
+/// frame was more than half of a frame's cost at 150 frames).
+std::string xdmf_grid_text(const std::string& h5_file_name, const XdmfFrame& frame);
+/// The whole document around the concatenated grid blocks.
+std::string xdmf_document(const std::string& grids);
 
-/// Writes xdmf_text to `xdmf_path` via a temporary file and a rename, so a reader never sees a
+/// Writes the document to `xdmf_path` via a temporary file and a rename, so a reader never sees a
 /// half-written index. Throws OutputError.
-void write_xdmf(const std::filesystem::path& xdmf_path, const std::string& h5_file_name,
-                const std::vector<XdmfFrame>& frames);
+void write_xdmf_document(const std::filesystem::path& xdmf_path, const std::string& document);
 
 }  // namespace sim::io
