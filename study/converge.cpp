@@ -32,7 +32,8 @@ void check(const ConvergeOptions& o) {
   const std::size_t n = o.spacings.size() + o.counts.size();
   if (n < 2) throw std::invalid_argument("a convergence study needs at least two resolutions");
   for (double h : o.spacings)
-    if (!(h > 0) || !std::isfinite(h)) throw std::invalid_argument(fmt::format("spacing {} is not positive", h));
+    if (!(h > 0) || !std::isfinite(h))
+      throw std::invalid_argument(fmt::format("spacing {} is not positive", h));
   for (long c : o.counts)
     if (c < 1) throw std::invalid_argument(fmt::format("particle count {} is not positive", c));
 }
@@ -89,12 +90,9 @@ std::optional<std::pair<double, std::int64_t>> reusable(const PlannedRun& r) {
 }
 
 void save_record(const PlannedRun& r, const sim::RunSummary& s) {
-  nlohmann::json j{{"wall_seconds", s.wall_seconds},
-                   {"steps", s.steps},
-                   {"particles", s.particles},
-                   {"spacing", r.scene.spacing},
-                   {"seed", r.scene.seed},
-                   {"version", sim::version_string()},
+  nlohmann::json j{{"wall_seconds", s.wall_seconds}, {"steps", s.steps},
+                   {"particles", s.particles},       {"spacing", r.scene.spacing},
+                   {"seed", r.scene.seed},           {"version", sim::version_string()},
                    {"scene_toml", r.scene.toml_text}};
   std::ofstream out(r.record);
   out << j.dump(2) << "\n";
@@ -106,17 +104,21 @@ std::vector<std::string> notes_for(const std::string& mode, std::size_t seeds) {
   if (mode == "threshold")
     n.push_back(
         "In `threshold` flaw mode each particle's activation strain is eps_min = (k V)^(-1/m) with V its own "
-        "volume, so the rock gets stronger as the spacing shrinks (the Weibull size effect, by construction). "
+        "volume, so the rock gets stronger as the spacing shrinks (the Weibull size effect, by "
+        "construction). "
         "Damage and fragment quantities therefore are not expected to converge to a resolution-independent "
         "answer in this mode.");
   if (mode == "threshold" && seeds > 1)
-    n.push_back("Seeds change nothing in `threshold` mode (no random flaws); the runs per seed are identical.");
+    n.push_back(
+        "Seeds change nothing in `threshold` mode (no random flaws); the runs per seed are identical.");
   if (mode == "weibull")
     n.push_back(
-        "In `weibull` flaw mode every particle gets random flaws drawn from the Weibull distribution (seeded), so "
+        "In `weibull` flaw mode every particle gets random flaws drawn from the Weibull distribution "
+        "(seeded), so "
         "each resolution is an ensemble: compare the seed spread with the discretisation error.");
   n.push_back(
-      "Wall times are per run on the machine that made them (serial below 1,024 particles; above, each step on one "
+      "Wall times are per run on the machine that made them (serial below 1,024 particles; above, each step "
+      "on one "
       "thread or all, whichever measured faster); other load on the machine inflates them.");
   return n;
 }
@@ -135,11 +137,13 @@ ConvergeResult run_convergence(const ConvergeOptions& o) {
   const std::string mode = flaw_mode(runs.front().scene);
 
   ConvergeResult result;
-  conv::StudyInfo info{o.scene, sim::version_string(), o.command, o.overrides, mode, notes_for(mode, seeds.size())};
+  conv::StudyInfo info{o.scene, sim::version_string(),        o.command, o.overrides,
+                       mode,    notes_for(mode, seeds.size())};
   std::vector<conv::RunRecord> records;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& r = runs[i];
-    const std::string head = fmt::format("[{}/{}] {} (dx = {:.4g} mm)", i + 1, runs.size(), r.name, r.scene.spacing * 1e3);
+    const std::string head =
+        fmt::format("[{}/{}] {} (dx = {:.4g} mm)", i + 1, runs.size(), r.name, r.scene.spacing * 1e3);
     double wall = 0;
     std::int64_t steps = 0;
     if (auto kept = o.reuse ? reusable(r) : std::nullopt) {
@@ -158,8 +162,9 @@ ConvergeResult run_convergence(const ConvergeOptions& o) {
       } catch (const sim::SolverError& e) {
         ++result.runs_failed;
         say(head + ": stopped: " + e.what());
-        info.notes.push_back(fmt::format("Run `{}` (dx = {:.4g} mm, seed {}) was stopped by the solver and is left out: {}",
-                                         r.name, r.scene.spacing * 1e3, r.scene.seed, e.what()));
+        info.notes.push_back(
+            fmt::format("Run `{}` (dx = {:.4g} mm, seed {}) was stopped by the solver and is left out: {}",
+                        r.name, r.scene.spacing * 1e3, r.scene.seed, e.what()));
         continue;
       }
     }

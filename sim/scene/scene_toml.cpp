@@ -369,7 +369,7 @@ BodyConfig read_body(const Section& s, std::size_t index) {
   if (!contains(shapes, b.shape))
     s.fail("shape", fmt::format("unknown shape in {}D; allowed: {}", dim, list(shapes)));
 
-  Names allowed{"name",      "material", "shape", "lattice", "velocity", "angular_velocity",
+  Names allowed{"name",      "material", "shape",         "lattice", "velocity", "angular_velocity",
                 "clamp_all", "clamp",    "initial_damage"};
   for (const auto& k : shape_keys(b.shape)) allowed.push_back(k);
   s.allow(allowed, {"center", "radius", "inner_radius", "outer_radius", "size", "rotation_deg", "vertices"},

@@ -56,8 +56,8 @@ struct PlateRun {
   std::size_t particles = 0;
   std::int64_t steps = 0;
   double cpu = 0;
-  std::vector<double> zeros;  // tip-velocity zero crossings (T/4, 3T/4)
-  double period = 0;          // 2 (z1 - z0)
+  std::vector<double> zeros;                        // tip-velocity zero crossings (T/4, 3T/4)
+  double period = 0;                                // 2 (z1 - z0)
   double tip_v0 = 0, tip_peak1 = 0, tip_peak2 = 0;  // |v_tip|: initial, max before z0, max between z0 and z1
   double ke0 = 0, ke_peak2 = 0;                     // kinetic energy: initial, max between z0 and z1
   double e0 = 0, e_max = 0;                         // kinetic + elastic (carried stress)
@@ -72,8 +72,9 @@ double theory_period() {
 PlateRun run_plate(int n) {
   const auto cpu0 = std::clock();
   const auto out = std::filesystem::temp_directory_path() / "sphfrac_validation_cantilever";
-  sim::Scene scene = sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/cases/validation/cantilever_plate.toml",
-                                     {"output.dir=" + out.string()});
+  sim::Scene scene =
+      sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/cases/validation/cantilever_plate.toml",
+                      {"output.dir=" + out.string()});
   // Geometry at this resolution: n rows across H, 5 clamped columns at x < 0 (more than 2h = 3 dx).
   const double dx = kH / n, clamp = 5 * dx;
   scene.spacing = dx;
@@ -134,7 +135,8 @@ PlateRun run_plate(int n) {
     solver->step();
     const double v = tip_velocity(), t = solver->time();
     crossings.add(t, v);
-    if (crossings.times().empty()) r.tip_peak1 = std::max(r.tip_peak1, std::abs(v));
+    if (crossings.times().empty())
+      r.tip_peak1 = std::max(r.tip_peak1, std::abs(v));
     else {
       r.tip_peak2 = std::max(r.tip_peak2, std::abs(v));
       // Near the velocity peak the plate passes its rest shape: the kinetic energy is the energy.
@@ -163,7 +165,9 @@ PlateRun run_plate(int n) {
 double observed_order(double ha, double hb, double hc, double Ta, double Tb, double Tc) {
   const double target = (Ta - Tb) / (Tb - Tc);
   if (!(target > 0)) return std::nan("");
-  auto ratio = [&](double q) { return (std::pow(ha, q) - std::pow(hb, q)) / (std::pow(hb, q) - std::pow(hc, q)); };
+  auto ratio = [&](double q) {
+    return (std::pow(ha, q) - std::pow(hb, q)) / (std::pow(hb, q) - std::pow(hc, q));
+  };
   double lo = 0.05, hi = 6;  // ratio(q) increases with q
   if (target < ratio(lo) || target > ratio(hi)) return std::nan("");
   for (int it = 0; it < 200; ++it) (ratio(0.5 * (lo + hi)) < target ? lo : hi) = 0.5 * (lo + hi);
@@ -175,7 +179,8 @@ TEST(CantileverPlate, PeriodConvergesToThinPlateTheory) {
   std::vector<PlateRun> runs;
   for (int n : resolutions()) runs.push_back(run_plate(n));
   for (const auto& r : runs) {
-    ASSERT_EQ(r.zeros.size(), 2u) << r.across << " across: tip velocity crossed zero " << r.zeros.size() << " times";
+    ASSERT_EQ(r.zeros.size(), 2u) << r.across << " across: tip velocity crossed zero " << r.zeros.size()
+                                  << " times";
     // The amplitude does not grow: the tip's speed and the kinetic energy when the plate swings
     // back through its rest shape stay at or below their start (1 % for sampling and the
     // higher-mode content of the start; the viscosity only takes energy out).
@@ -189,11 +194,12 @@ TEST(CantileverPlate, PeriodConvergesToThinPlateTheory) {
   // The period shortens toward the theory as the resolution rises ...
   EXPECT_GT(a.period, b.period);
   EXPECT_GT(b.period, c.period);
-  const double p = observed_order(1.0 / a.across, 1.0 / b.across, 1.0 / c.across, a.period, b.period, c.period);
+  const double p =
+      observed_order(1.0 / a.across, 1.0 / b.across, 1.0 / c.across, a.period, b.period, c.period);
   const double C = (b.period - c.period) / (std::pow(1.0 / b.across, p) - std::pow(1.0 / c.across, p));
   const double T_inf = c.period - C * std::pow(1.0 / c.across, p);
-  std::printf("cantilever: observed order %.3f, Richardson limit %.5f s = %.4f x thin-plate theory %.5f s\n", p, T_inf,
-              T_inf / T_theory, T_theory);
+  std::printf("cantilever: observed order %.3f, Richardson limit %.5f s = %.4f x thin-plate theory %.5f s\n",
+              p, T_inf, T_inf / T_theory, T_theory);
   // ... and its limit is the thin-plate period within 5 %: theory itself is ~1 % high for
   // H/L = 0.1 (shear and rotary inertia), the amplitude 0.12 L changes it by well under 1 %, and
   // the three-point extrapolation carries a few per cent of its own.
