@@ -408,6 +408,15 @@ void Solver<D>::check_health() const {
   // the step's threads finds the first particle with a problem, the message is made for it alone
   // (the particle a serial pass would have stopped at).
   const std::size_t n = p_.size();
+  // The field that is not finite (or the density not positive), else nullptr.
+  auto not_finite = [&](std::size_t i) -> const char* {
+    if (!p_.x[i].allFinite()) return "position";
+    if (!p_.v[i].allFinite()) return "velocity";
+    if (!p_.a[i].allFinite()) return "acceleration";
+    if (!std::isfinite(p_.rho[i]) || p_.rho[i] <= 0) return "density";
+    if (!p_.stress[i].allFinite()) return "stress";
+    return nullptr;
+  };
   auto out_of_region = [&](std::size_t i) {
     for (int a = 0; a < D; ++a)
       if (p_.x[i][a] < region_min_[a] || p_.x[i][a] > region_max_[a]) return true;
@@ -415,24 +424,11 @@ void Solver<D>::check_health() const {
   };
   std::size_t first = n;
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles) reduction(min : first)
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool finite = p_.x[i].allFinite() && p_.v[i].allFinite() && p_.a[i].allFinite() &&
-                        std::isfinite(p_.rho[i]) && p_.rho[i] > 0 && p_.stress[i].allFinite();
-    if (!finite || out_of_region(i)) first = std::min(first, i);
-  }
-  for (std::size_t i = first; i < n; ++i) {
-    const char* bad = nullptr;
-    if (!p_.x[i].allFinite())
-      bad = "position";
-    else if (!p_.v[i].allFinite())
-      bad = "velocity";
-    else if (!p_.a[i].allFinite())
-      bad = "acceleration";
-    else if (!std::isfinite(p_.rho[i]) || p_.rho[i] <= 0)
-      bad = "density";
-    else if (!p_.stress[i].allFinite())
-      bad = "stress";
-    if (bad) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (not_finite(i) || out_of_region(i)) first = std::min(first, i);
+  if (first < n) {
+    const std::size_t i = first;
+    if (const char* bad = not_finite(i)) {
       const double ratio = p_.rho[i] / setup_.materials[p_.material[i]].rho0;
       const std::string cause =
           std::isfinite(p_.rho[i]) && p_.rho[i] <= 0
@@ -523,7 +519,7 @@ Energies Solver<D>::energies() const {
     const auto& t = energy_terms_[i];
     e.kinetic += t[0];
     e.elastic += t[1];
-    if (setup_.materials[p_.material[i]].shear > 0) e.elastic += t[2];
+    e.elastic += t[2];  // + 0.0 where there is no shear modulus: the sum is unchanged
   }
   return e;
 }

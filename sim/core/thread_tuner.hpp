@@ -46,11 +46,9 @@ class ThreadTuner {
   int threads() const { return current_; }
   /// Steps run on more than one thread so far (for the run summary).
   std::int64_t parallel_steps() const { return parallel_steps_; }
-  std::int64_t steps() const { return steps_; }
 
   /// The wall time the step on threads() took.
   void record(double seconds) {
-    ++steps_;
     if (current_ > 1) ++parallel_steps_;
     if (fixed_ > 0 || most_ == 1) return;
     if (skip_ > 0) {  // the first steps after a switch pay for waking threads and cold caches
@@ -82,8 +80,8 @@ class ThreadTuner {
       case Phase::run:
         // Probe when it is time, or at once when steps became much slower (the load changed).
         ran_ += kWindow;
-        if (ran_ >= run_steps_ || mean > kWorse * reference_) {
-          if (mean > kWorse * reference_) run_steps_ = kFirstRun;
+        if (const bool slowed = mean > kWorse * reference_; slowed || ran_ >= run_steps_) {
+          if (slowed) run_steps_ = kFirstRun;
           mean_current_ = mean;
           probe();
         }
@@ -112,7 +110,7 @@ class ThreadTuner {
   Phase phase_ = Phase::measure_current;
   int window_steps_ = 0, skip_ = 0, run_steps_ = kFirstRun, ran_ = 0;
   double window_seconds_ = 0, mean_current_ = 0, reference_ = 0;
-  std::int64_t steps_ = 0, parallel_steps_ = 0;
+  std::int64_t parallel_steps_ = 0;
 };
 
 }  // namespace sim
