@@ -1,8 +1,7 @@
 // Solver throughput on the paper disc with all of its physics on, at three resolutions:
 // particle-steps per second, pair interactions per second, and the split of a step by part.
 // Steps are taken from the start of the impact (contact and damage active), 1 and 2 threads.
-// Measuring time is Google Benchmark's --benchmark_min_time (0.5 s unless given; scripts/performance.sh
-// passes its own), not fixed here, so that a quick smoke run can be short.
+// Each size times a fixed window of steps (see register_size below).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 

@@ -72,29 +72,27 @@ std::string data_item(const std::string& h5, const std::string& dataset, std::si
 std::string xdmf_grid_text(const std::string& h5_file_name, const XdmfFrame& f) {
   const std::string h5 = xml_escape(h5_file_name);
   std::string out;
-  {
-    const std::size_t n = f.particles;
-    const std::string name = "frame_" + f.group.substr(f.group.find_last_of('/') + 1);  // "frame_000003"
-    out += fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", xml_escape(name));
-    out += fmt::format("        <Time Value=\"{}\"/>\n", f.time);
-    // One vertex cell per particle: ParaView then treats particles as both points and cells.
-    out += fmt::format(
-        "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", n);
-    out += "        <Geometry GeometryType=\"XYZ\">\n";
-    out += data_item(h5, f.group + "/position", n, 3, "Float");
-    out += "        </Geometry>\n";
-    out += "        <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-    out += data_item(h5, f.group + "/id", n, 1, "Int");
+  const std::size_t n = f.particles;
+  const std::string name = "frame_" + f.group.substr(f.group.find_last_of('/') + 1);  // "frame_000003"
+  out += fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", xml_escape(name));
+  out += fmt::format("        <Time Value=\"{}\"/>\n", f.time);
+  // One vertex cell per particle: ParaView then treats particles as both points and cells.
+  out += fmt::format(
+      "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", n);
+  out += "        <Geometry GeometryType=\"XYZ\">\n";
+  out += data_item(h5, f.group + "/position", n, 3, "Float");
+  out += "        </Geometry>\n";
+  out += "        <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+  out += data_item(h5, f.group + "/id", n, 1, "Int");
+  out += "        </Attribute>\n";
+  for (const XdmfField& field : f.fields) {
+    if (field.name == "position") continue;  // already the geometry
+    out += fmt::format("        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n",
+                       xml_escape(field.name), attribute_type(field.components));
+    out += data_item(h5, f.group + "/" + field.name, n, field.components, "Float");
     out += "        </Attribute>\n";
-    for (const XdmfField& field : f.fields) {
-      if (field.name == "position") continue;  // already the geometry
-      out += fmt::format("        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n",
-                         xml_escape(field.name), attribute_type(field.components));
-      out += data_item(h5, f.group + "/" + field.name, n, field.components, "Float");
-      out += "        </Attribute>\n";
-    }
-    out += "      </Grid>\n";
   }
+  out += "      </Grid>\n";
   return out;
 }
 
