@@ -10,6 +10,7 @@
 
 #include "sim/scene/scene_toml.hpp"
 #include "tests/support/scene_error.hpp"
+#include "tests/support/temp_dir_test.hpp"
 
 namespace {
 
@@ -39,6 +40,25 @@ void expect_valid_or_scene_error(const std::string& text, const std::string& tra
     ADD_FAILURE() << trace << ": wrong exception type: " << e.what();
   }
 }
+
+// Edits may turn output.dir into a relative path, which parsing creates: run them in a scratch
+// working directory so no stray folders land wherever the tests were started.
+class SceneMalformedEdits : public testing_support::TempDirTest {
+ protected:
+  SceneMalformedEdits() : TempDirTest("sphfrac_scene_edits_") {}
+  void SetUp() override {
+    TempDirTest::SetUp();
+    started_in_ = std::filesystem::current_path();
+    std::filesystem::current_path(dir_);
+  }
+  void TearDown() override {
+    std::filesystem::current_path(started_in_);
+    TempDirTest::TearDown();
+  }
+
+ private:
+  std::filesystem::path started_in_;
+};
 
 }  // namespace
 
@@ -122,14 +142,14 @@ TEST(SceneMalformed, BinaryAndInvalidUtf8) {
 }
 
 // Every prefix of a valid scene (a truncated file) parses or is a SceneError.
-TEST(SceneMalformed, TruncatedAtEveryLength) {
+TEST_F(SceneMalformedEdits, TruncatedAtEveryLength) {
   const std::string t = scene();
   for (std::size_t len = 0; len < t.size(); ++len)
     expect_valid_or_scene_error(t.substr(0, len), "prefix " + std::to_string(len));
 }
 
 // Random byte edits (fixed seed). The libFuzzer target (fuzz/, scripts/fuzz.sh) explores far more.
-TEST(SceneMalformed, RandomByteEdits) {
+TEST_F(SceneMalformedEdits, RandomByteEdits) {
   const std::string t = scene();
   const char alphabet[] = "0123456789.-+eE[]{}=\"'#,\n abcinf_";
   std::mt19937 rng(7);
