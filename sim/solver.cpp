@@ -106,10 +106,8 @@ void Solver<D>::evaluate_forces() {
   for (std::size_t i = 0; i < n; ++i) {
     const MatD<D>& si = scaled_stress_[i];
     Vec<D> acc = Vec<D>::Zero();
-    for (std::uint32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
-      const std::uint32_t j = pairs_.j[k];
-      acc += p_.mass[j] * ((si + scaled_stress_[j]) * pairs_.grad_w[k]);
-    }
+    pairs_.for_each_neighbor(
+        i, [&](const PairView<D>& q) { acc += p_.mass[q.j] * ((si + scaled_stress_[q.j]) * q.grad_w); });
     p_.a[i] = acc;
   }
   core_seconds_ += seconds_since(t0);

@@ -1,5 +1,7 @@
 #include "sim/neighbor/cell_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -39,6 +41,53 @@ void resize_pairs(NeighborList<D>& out, std::size_t n) {
 }
 
 }  // namespace
+
+template <int D>
+void build_transpose(NeighborList<D>& out) {
+  const std::size_t n = out.particles();
+  const std::size_t pairs = out.j.size();
+  out.lower_offset.assign(n + 1, 0);
+  fit(out.lower_i, pairs);
+  fit(out.lower_pair, pairs);
+  // A counting sort by j, in parallel over contiguous blocks of rows: each block counts its pairs per
+  // j, and its cursors start after the earlier blocks' pairs. Within each j the pairs then come in
+  // ascending row order, whatever the number of blocks.
+  const int blocks = n >= kMinParallelParticles ? omp_get_max_threads() : 1;
+  out.cursor.assign(static_cast<std::size_t>(blocks) * n, 0);
+#pragma omp parallel num_threads(blocks)
+  {
+    const std::size_t b = static_cast<std::size_t>(omp_get_thread_num()),
+                      used = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t lo = n * b / used, hi = n * (b + 1) / used;
+    std::uint32_t* cursor = out.cursor.data() + b * n;
+    for (std::size_t i = lo; i < hi; ++i)
+      for (std::uint32_t k = out.offset[i]; k < out.offset[i + 1]; ++k) ++cursor[out.j[k]];
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t j = 0; j < n; ++j) {
+      std::uint32_t count = 0;
+      for (std::size_t c = 0; c < used; ++c) count += out.cursor[c * n + j];
+      out.lower_offset[j + 1] = count;
+    }
+#pragma omp single
+    for (std::size_t j = 0; j < n; ++j) out.lower_offset[j + 1] += out.lower_offset[j];
+#pragma omp for schedule(static)
+    for (std::size_t j = 0; j < n; ++j) {
+      std::uint32_t next = out.lower_offset[j];
+      for (std::size_t c = 0; c < used; ++c) {
+        const std::uint32_t count = out.cursor[c * n + j];
+        out.cursor[c * n + j] = next;
+        next += count;
+      }
+    }
+    for (std::size_t i = lo; i < hi; ++i)
+      for (std::uint32_t k = out.offset[i]; k < out.offset[i + 1]; ++k) {
+        const std::uint32_t at = cursor[out.j[k]]++;
+        out.lower_i[at] = static_cast<std::uint32_t>(i);
+        out.lower_pair[at] = k;
+      }
+  }
+}
 
 template <int D>
 void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& out) {
@@ -131,7 +180,7 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
       const long lin = linear(nc);
       for (std::uint32_t s = cell_start_[lin]; s < cell_start_[lin + 1]; ++s) {
         const std::uint32_t j = sorted_[s];
-        if (j != i) visit(j);
+        if (j > i) visit(j);  // each pair once, in the row of its lower index
       }
       int a = 0;
       while (a < D && ++it[a] == axis_count[a]) it[a++] = 0;
@@ -190,7 +239,7 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
   }
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
   resize_pairs(out, out.offset[n]);
-  // Pass 2: their geometry, computed once per step for every sweep.
+  // Pass 2: their geometry, computed once per pair and step for every sweep.
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t k = out.offset[i];
@@ -201,6 +250,7 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
       if (r2 < support2) fill_pair(out, k++, j, d, std::sqrt(r2), kernel);
     }
   }
+  build_transpose(out);
 }
 
 template <int D>
@@ -220,8 +270,7 @@ void brute_force_neighbors(const std::vector<Vec<D>>& x, const Kernel<D>& kernel
   out.offset.assign(n + 1, 0);
   resize_pairs(out, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < n; ++j) {
-      if (i == j) continue;
+    for (std::size_t j = i + 1; j < n; ++j) {
       const Vec<D> d = box.wrap(x[i] - x[j]);
       if (d.squaredNorm() >= support2) continue;
       const std::size_t k = out.j.size();
@@ -230,8 +279,11 @@ void brute_force_neighbors(const std::vector<Vec<D>>& x, const Kernel<D>& kernel
     }
     out.offset[i + 1] = static_cast<std::uint32_t>(out.j.size());
   }
+  build_transpose(out);
 }
 
+template void build_transpose<2>(NeighborList<2>&);
+template void build_transpose<3>(NeighborList<3>&);
 template class CellList<2>;
 template class CellList<3>;
 template void fill_pairs<2>(const std::vector<Vec<2>>&, const Kernel<2>&, const PeriodicBox<2>&,

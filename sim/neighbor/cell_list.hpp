@@ -1,13 +1,13 @@
 #pragma once
 // Cell-list pair search: bin particles into cells no smaller than the search radius, then test
-// only the 3^D surrounding cells. Every particle's neighbours come out in ascending index order,
-// the canonical order of a NeighborList: sums over neighbours are then the same whichever search
-// produced the list, run to run and for any thread count.
+// only the 3^D surrounding cells. Each pair comes out once, in the row of its lower index, and
+// every row in ascending order, the canonical order of a NeighborList: sums over neighbours are
+// then the same whichever search produced the list, run to run and for any thread count.
 #include "sim/neighbor/neighbor_search.hpp"
 
 namespace sim {
 
-/// Neighbour indices only, CSR: the neighbours of i are j[offset[i] .. offset[i+1]), ascending.
+/// Neighbour indices only, CSR: the neighbours j > i of i are j[offset[i] .. offset[i+1]), ascending.
 struct PairIndex {
   std::vector<std::uint32_t> offset, j;
 };
@@ -16,7 +16,7 @@ template <int D>
 class CellList final : public NeighborSearch<D> {
  public:
   explicit CellList(PeriodicBox<D> box = {}) : box_(box) {}
-  /// All j != i closer than `radius` (minimum image on periodic axes).
+  /// All pairs closer than `radius` (minimum image on periodic axes), each once: j > i in row i.
   void find(const std::vector<Vec<D>>& x, double radius, PairIndex& out);
   void build(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, NeighborList<D>& out) override;
   const PeriodicBox<D>& box() const { return box_; }

@@ -13,7 +13,8 @@ template <int D>
 class VerletList final : public NeighborSearch<D> {
  public:
   /// skin as a fraction of the kernel support; narrowed where a periodic box is too thin for it.
-  explicit VerletList(PeriodicBox<D> box = {}, double skin_fraction = 0.15) : cells_(box), skin_fraction_(skin_fraction) {}
+  explicit VerletList(PeriodicBox<D> box = {}, double skin_fraction = 0.15)
+      : cells_(box), skin_fraction_(skin_fraction) {}
   void build(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, NeighborList<D>& out) override;
   std::int64_t searches() const { return searches_; }  ///< cell-list searches so far
 

@@ -17,8 +17,9 @@ template <int D>
 Mat3 artificial_stress_tensor(const Mat3& stress, double rho, double epsilon) {
   Mat3 R = Mat3::Zero();
   if constexpr (D == 2) {
-    R.topLeftCorner<2, 2>() = spectral_function_2x2(
-        stress.topLeftCorner<2, 2>(), [epsilon, rho](double l) { return l > 0 ? -epsilon * l / (rho * rho) : 0.0; });
+    R.topLeftCorner<2, 2>() = spectral_function_2x2(stress.topLeftCorner<2, 2>(), [epsilon, rho](double l) {
+      return l > 0 ? -epsilon * l / (rho * rho) : 0.0;
+    });
   } else {
     Eigen::SelfAdjointEigenSolver<Mat3> eig;
     eig.computeDirect(stress);  // closed form
@@ -39,7 +40,8 @@ class ArtificialStress final : public Term<D> {
     auto& p = c.p;
     const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-    for (std::size_t i = 0; i < n; ++i) p.R[i] = artificial_stress_tensor<D>(p.stress[i], p.rho[i], cfg_.epsilon);
+    for (std::size_t i = 0; i < n; ++i)
+      p.R[i] = artificial_stress_tensor<D>(p.stress[i], p.rho[i], cfg_.epsilon);
     ++this->sweeps;
   }
   void forces(StepContext<D>& c) override {
@@ -50,11 +52,10 @@ class ArtificialStress final : public Term<D> {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) {
       Vec<D> acc = Vec<D>::Zero();
-      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t j = nl.j[k];
-        const double f = power(nl.w[k] / w_dx);
-        acc += p.mass[j] * f * ((p.R[i] + p.R[j]).template topLeftCorner<D, D>() * nl.grad_w[k]);
-      }
+      nl.for_each_neighbor(i, [&](const PairView<D>& q) {
+        const double f = power(q.w / w_dx);
+        acc += p.mass[q.j] * f * ((p.R[i] + p.R[q.j]).template topLeftCorner<D, D>() * q.grad_w);
+      });
       p.a[i] += acc;
     }
     ++this->sweeps;

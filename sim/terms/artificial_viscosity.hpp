@@ -24,18 +24,18 @@ class ArtificialViscosity final : public Term<D> {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles) reduction(max : mu_max)
     for (std::size_t i = 0; i < n; ++i) {
       Vec<D> acc = Vec<D>::Zero();
-      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t j = nl.j[k];
+      nl.for_each_neighbor(i, [&](const PairView<D>& q) {
+        const std::uint32_t j = q.j;
         // Receding pairs (v_ij . x_ij >= 0) get mu = 0, hence Pi_ij = 0 and a zero contribution:
         // no branch, which the approach/recede pattern would mispredict.
-        const double vr = std::min((p.v[i] - p.v[j]).dot(nl.dx[k]), 0.0);
-        const double mu = h * vr / (nl.r[k] * nl.r[k] + eta2h2);
+        const double vr = std::min((p.v[i] - p.v[j]).dot(q.dx), 0.0);
+        const double mu = h * vr / (q.r * q.r + eta2h2);
         const double c_ij = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
         const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
         const double pi_ij = (-cfg_.alpha * c_ij * mu + cfg_.beta * mu * mu) / rho_ij;
-        acc -= p.mass[j] * pi_ij * nl.grad_w[k];
+        acc -= p.mass[j] * pi_ij * q.grad_w;
         mu_max = std::max(mu_max, -mu);
-      }
+      });
       p.a[i] += acc;
     }
     mu_max_ = mu_max;

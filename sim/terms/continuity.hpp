@@ -17,10 +17,8 @@ class Continuity final : public Term<D> {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) {
       double sum = 0;
-      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t j = nl.j[k];
-        sum += p.mass[j] * (p.v[i] - p.v[j]).dot(nl.grad_w[k]);
-      }
+      nl.for_each_neighbor(
+          i, [&](const PairView<D>& q) { sum += p.mass[q.j] * (p.v[i] - p.v[q.j]).dot(q.grad_w); });
       p.drho[i] = sum;
     }
     ++this->sweeps;

@@ -26,7 +26,8 @@ template <int D>
 class Damage final : public Term<D> {
  public:
   /// `initial`: damage each particle starts with (empty: all zero), from bodies.initial_damage.
-  Damage(const DamageConfig& cfg, std::vector<DamageMaterial> mats, FlawSet flaws, std::vector<double> initial = {})
+  Damage(const DamageConfig& cfg, std::vector<DamageMaterial> mats, FlawSet flaws,
+         std::vector<double> initial = {})
       : policy_(damage_policy_from(cfg.policy)),
         benz_asphaug_(cfg.growth_law == "benz_asphaug"),
         max_increment_(cfg.max_increment),
@@ -95,8 +96,8 @@ class Damage final : public Term<D> {
     for (std::size_t i = 0; i < n; ++i) {
       if (p.damage_root_rate[i] == 0) continue;
       const double limit = cap(p, i, p.effective_strain[i]);
-      p.damage_root[i] = std::clamp(p.damage_root[i] + dt * p.damage_root_rate[i], 0.0,
-                                    std::max(limit, p.damage_root[i]));
+      p.damage_root[i] =
+          std::clamp(p.damage_root[i] + dt * p.damage_root_rate[i], 0.0, std::max(limit, p.damage_root[i]));
       p.damage[i] = std::min(1.0, std::pow(p.damage_root[i], q));
     }
   }

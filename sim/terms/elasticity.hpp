@@ -54,12 +54,11 @@ double smallest_singular_value(const MatD<D>& m) {
 /// B_i of particle i on the current pairs (the identity where the rules above say so).
 template <int D>
 MatD<D> gradient_correction(const Particles<D>& p, const NeighborList<D>& nl, std::size_t i) {
-  const std::uint32_t begin = nl.offset[i], end = nl.offset[i + 1];
-  if (end - begin <= static_cast<std::uint32_t>(2 * D)) return MatD<D>::Identity();
+  if (nl.neighbors(i) <= static_cast<std::uint32_t>(2 * D)) return MatD<D>::Identity();
   if (!p.damage.empty() && p.damage[i] > kMaxCorrectedDamage) return MatD<D>::Identity();
   MatD<D> moment = MatD<D>::Zero();
-  for (std::uint32_t k = begin; k < end; ++k)
-    moment.noalias() -= p.mass[nl.j[k]] * nl.dx[k] * nl.grad_w[k].transpose();
+  nl.for_each_neighbor(
+      i, [&](const PairView<D>& q) { moment.noalias() -= p.mass[q.j] * q.dx * q.grad_w.transpose(); });
   moment /= p.rho[i];
   if (smallest_singular_value(moment) < kMinCorrectionSingularValue) return MatD<D>::Identity();
   return moment.inverse();
@@ -90,10 +89,9 @@ class Elasticity final : public Term<D> {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) {
       MatD<D> grad = MatD<D>::Zero();
-      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t j = nl.j[k];
-        grad.noalias() += p.mass[j] * (p.v[j] - p.v[i]) * nl.grad_w[k].transpose();
-      }
+      nl.for_each_neighbor(i, [&](const PairView<D>& q) {
+        grad.noalias() += p.mass[q.j] * (p.v[q.j] - p.v[i]) * q.grad_w.transpose();
+      });
       grad /= p.rho[i];
       if (corrected_) grad = grad * p.gradient_correction[i];
       Mat3 L = Mat3::Zero();

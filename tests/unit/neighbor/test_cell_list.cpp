@@ -1,6 +1,9 @@
 // The cell list finds exactly the brute-force neighbours in the same order, with the same pair
-// data, also across periodic boundaries and with fewer than three cells on a periodic axis.
+// data, also across periodic boundaries and with fewer than three cells on a periodic axis. Its
+// half list shows every particle all its neighbours, ascending, with the i -> j geometry bit for
+// bit, and the transpose does not depend on the thread count.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <random>
 
@@ -57,6 +60,74 @@ TEST(CellList, MatchesBruteForce3D) {
   std::vector<sim::Vec<3>> x(400);
   for (auto& p : x) p = {u(rng), u(rng), u(rng)};
   compare<3>(x, sim::Kernel<3>::make("wendland_c2", 0.06), {});
+}
+
+// Every neighbour through for_each_neighbor, against a plain double loop over all particles:
+// the same j in ascending order, dx = x_i - x_j and grad W = dW/dr dx / r exactly as computed
+// for that direction (so sums over the half list equal sums over a full list bit for bit).
+template <int D>
+void expect_full_view(const std::vector<sim::Vec<D>>& x, const sim::Kernel<D>& k,
+                      const sim::PeriodicBox<D>& box) {
+  sim::NeighborList<D> nl;
+  sim::CellList<D>(box).build(x, k, nl);
+  const double support2 = k.support() * k.support();
+  std::size_t seen_pairs = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<sim::PairView<D>> got;
+    nl.for_each_neighbor(i, [&](const sim::PairView<D>& q) { got.push_back(q); });
+    std::size_t at = 0;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const sim::Vec<D> d = box.wrap(x[i] - x[j]);
+      if (j == i || d.squaredNorm() >= support2) continue;
+      ASSERT_LT(at, got.size()) << "particle " << i << " misses neighbour " << j;
+      const auto& q = got[at++];
+      ASSERT_EQ(q.j, j) << "particle " << i;
+      double w, dw_over_r;
+      k.w_and_dw_over_r(std::sqrt(d.squaredNorm()), w, dw_over_r);
+      EXPECT_EQ(q.dx, d);
+      EXPECT_EQ(q.r, std::sqrt(d.squaredNorm()));
+      EXPECT_EQ(q.w, w);
+      EXPECT_EQ(q.grad_w, sim::Vec<D>(d * dw_over_r));
+    }
+    EXPECT_EQ(at, got.size()) << "particle " << i << " has extra neighbours";
+    EXPECT_EQ(nl.neighbors(i), got.size());
+    seen_pairs += got.size();
+  }
+  EXPECT_EQ(nl.pairs(), seen_pairs);
+}
+
+TEST(CellList, HalfListShowsEveryNeighbourWithItsOwnGeometry) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<sim::Vec<2>> x(500);
+  for (auto& p : x) p = {u(rng), u(rng)};
+  expect_full_view<2>(x, sim::Kernel<2>::make("wendland_c2", 0.03), {});
+  sim::PeriodicBox<2> box;
+  box.periodic = {true, false};
+  box.max = {1.0, 1.0};
+  expect_full_view<2>(x, sim::Kernel<2>::make("cubic_spline", 0.04), box);
+  std::vector<sim::Vec<3>> y(300);
+  for (auto& p : y) p = {u(rng), u(rng), u(rng)};
+  expect_full_view<3>(y, sim::Kernel<3>::make("wendland_c2", 0.07), {});
+}
+
+TEST(CellList, TransposeIsTheSameOnOneAndTwoThreads) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<sim::Vec<2>> x(5000);  // above kMinParallelParticles: the transpose runs in blocks
+  for (auto& p : x) p = {u(rng), u(rng)};
+  const auto k = sim::Kernel<2>::make("wendland_c2", 0.02);
+  const int before = omp_get_max_threads();
+  sim::NeighborList<2> one, two;
+  omp_set_num_threads(1);
+  sim::CellList<2>().build(x, k, one);
+  omp_set_num_threads(2);
+  sim::CellList<2>().build(x, k, two);
+  omp_set_num_threads(before);
+  ASSERT_GT(one.j.size(), 5 * x.size());  // about 12 pairs a particle
+  EXPECT_EQ(one.lower_offset, two.lower_offset);
+  EXPECT_EQ(one.lower_i, two.lower_i);
+  EXPECT_EQ(one.lower_pair, two.lower_pair);
 }
 
 }  // namespace
