@@ -16,6 +16,7 @@ namespace sim {
 template <int D>
 struct PairView {
   std::uint32_t j;
+  std::uint32_t k;  ///< the pair's index in the row arrays (for per-pair values a sweep keeps)
   Vec<D> dx;      ///< x_i - x_j (minimum image on periodic axes)
   double r;       ///< |x_i - x_j|
   double w;       ///< W(r, h)
@@ -46,10 +47,10 @@ struct NeighborList {
   void for_each_neighbor(std::size_t i, F&& f) const {
     for (std::uint32_t q = lower_offset[i]; q < lower_offset[i + 1]; ++q) {
       const std::uint32_t k = lower_pair[q];
-      f(PairView<D>{lower_i[q], -dx[k], r[k], w[k], -grad_w[k]});
+      f(PairView<D>{lower_i[q], k, -dx[k], r[k], w[k], -grad_w[k]});
     }
     for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k)
-      f(PairView<D>{j[k], dx[k], r[k], w[k], grad_w[k]});
+      f(PairView<D>{j[k], k, dx[k], r[k], w[k], grad_w[k]});
   }
   /// Bytes held (for the memory report).
   std::size_t bytes() const {
