@@ -63,22 +63,18 @@ void build_transpose(NeighborList<D>& out) {
     for (std::size_t i = lo; i < hi; ++i)
       for (std::uint32_t k = out.offset[i]; k < out.offset[i + 1]; ++k) ++cursor[out.j[k]];
 #pragma omp barrier
-#pragma omp for schedule(static)
-    for (std::size_t j = 0; j < n; ++j) {
-      std::uint32_t count = 0;
-      for (std::size_t c = 0; c < used; ++c) count += out.cursor[c * n + j];
-      out.lower_offset[j + 1] = count;
-    }
 #pragma omp single
-    for (std::size_t j = 0; j < n; ++j) out.lower_offset[j + 1] += out.lower_offset[j];
-#pragma omp for schedule(static)
-    for (std::size_t j = 0; j < n; ++j) {
-      std::uint32_t next = out.lower_offset[j];
-      for (std::size_t c = 0; c < used; ++c) {
-        const std::uint32_t count = out.cursor[c * n + j];
-        out.cursor[c * n + j] = next;
-        next += count;
+    {  // serial, n x blocks additions: cheaper than the two barriers a parallel version needs
+      std::uint32_t next = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        out.lower_offset[j] = next;
+        for (std::size_t c = 0; c < used; ++c) {
+          const std::uint32_t count = out.cursor[c * n + j];
+          out.cursor[c * n + j] = next;
+          next += count;
+        }
       }
+      out.lower_offset[n] = next;
     }
     for (std::size_t i = lo; i < hi; ++i)
       for (std::uint32_t k = out.offset[i]; k < out.offset[i + 1]; ++k) {

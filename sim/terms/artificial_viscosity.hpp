@@ -24,25 +24,28 @@ class ArtificialViscosity final : public Term<D> {
     // row of the pair's lower index; then every particle gathers its pairs' terms.
     if (pi_.size() < nl.j.size()) pi_.resize(nl.j.size() + nl.j.size() / 8);
     double mu_max = 0;
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles) reduction(max : mu_max)
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t j = nl.j[k];
-        // Receding pairs (v_ij . x_ij >= 0) get mu = 0, hence Pi_ij = 0 and a zero contribution:
-        // no branch, which the approach/recede pattern would mispredict.
-        const double vr = std::min((p.v[i] - p.v[j]).dot(nl.dx[k]), 0.0);
-        const double mu = h * vr / (nl.r[k] * nl.r[k] + eta2h2);
-        const double c_ij = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
-        const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
-        pi_[k] = (-cfg_.alpha * c_ij * mu + cfg_.beta * mu * mu) / rho_ij;
-        mu_max = std::max(mu_max, -mu);
+#pragma omp parallel if (n >= kMinParallelParticles)
+    {
+#pragma omp for schedule(static) reduction(max : mu_max)
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+          const std::uint32_t j = nl.j[k];
+          // Receding pairs (v_ij . x_ij >= 0) get mu = 0, hence Pi_ij = 0 and a zero contribution:
+          // no branch, which the approach/recede pattern would mispredict.
+          const double vr = std::min((p.v[i] - p.v[j]).dot(nl.dx[k]), 0.0);
+          const double mu = h * vr / (nl.r[k] * nl.r[k] + eta2h2);
+          const double c_ij = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
+          const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
+          pi_[k] = (-cfg_.alpha * c_ij * mu + cfg_.beta * mu * mu) / rho_ij;
+          mu_max = std::max(mu_max, -mu);
+        }
       }
-    }
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-    for (std::size_t i = 0; i < n; ++i) {
-      Vec<D> acc = Vec<D>::Zero();
-      nl.for_each_neighbor(i, [&](const PairView<D>& q) { acc -= p.mass[q.j] * pi_[q.k] * q.grad_w; });
-      p.a[i] += acc;
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        Vec<D> acc = Vec<D>::Zero();
+        nl.for_each_neighbor(i, [&](const PairView<D>& q) { acc -= p.mass[q.j] * pi_[q.k] * q.grad_w; });
+        p.a[i] += acc;
+      }
     }
     mu_max_ = mu_max;
     ++this->sweeps;
