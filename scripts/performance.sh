@@ -202,8 +202,8 @@ steps in; 400 steps at 2,029 particles, 40 at 20,000, 12 at 80,000: the same ste
 threads, since the state evolves), measured on
 the wall clock, on the thread count given (pinned, not tuned). Below 1,024 particles every loop
 runs on one thread whatever the count.
-Pairs per particle is the pair list's length over the particle count at the end of the window (a
-full list: each pair is listed for both of its particles);
+Pairs per particle is the neighbour count summed over the particles, over the particle count, at
+the end of the window (each pair counts for both of its particles; the list stores it once);
 bytes per particle counts the particle arrays and the pair list, not the rest of the process.
 
 $(section bench_table)
