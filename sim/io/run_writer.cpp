@@ -215,35 +215,42 @@ RunWriter::RunWriter(const std::filesystem::path& h5_path, const RunInfo& info)
   // heap) instead of the old symbol table with its local heap, whose free list a crash mid-write
   // could leave corrupt ("bad heap free list"). Readable by HDF5 1.8 and every tool since.
   m.ok(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "set the file format version");
-  // Created under a staging name and renamed once its header is on disk: H5Fcreate writes no
+  // Created under a staging name and renamed once its header is flushed: H5Fcreate writes no
   // signature until the first flush, so a kill in between would otherwise leave RUN.h5 unreadable
-  // (or a previous run's RUN.h5 truncated). Readers see no file, the old file, or a valid new one.
+  // (or a previous run's RUN.h5 truncated). After a kill, readers see no file, the old file or a
+  // valid new one (no fsync: a power loss may still lose what the OS had not written).
   const std::filesystem::path staging = std::filesystem::path(h5_path) += ".new.tmp";
-  m.file =
-      Hid(m.make(H5Fcreate(staging.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "cannot create HDF5 file"),
-          H5Fclose);
-
-  Hid root(m.make(H5Gopen2(m.file, "/", H5P_DEFAULT), "open /"), H5Gclose);
-  m.attr_string(root, "format", "sphfrac-run");
-  m.attr_int64(root, "format_version", 1);
-  m.attr_int64(root, "dimension", info.dimension);
-  m.attr_double(root, "spacing", info.spacing);
-  m.attr_double(root, "smoothing_length", info.smoothing_length);
-  m.attr_uint64(root, "seed", info.seed);
-  m.attr_string(root, "version", info.version);
-  m.attr_string(root, "scene_file", info.scene_file);
-  m.write_scene(info.scene_toml);
-  Hid frames(m.make(H5Gcreate2(m.file, "/frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /frames"),
-             H5Gclose);
-  Hid series(
-      m.make(H5Gcreate2(m.file, "/timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /timeseries"),
-      H5Gclose);
-  m.attr_strings(series, "dt_limiter_names", info.limiter_names);
-  m.ok(H5Fflush(m.file, H5F_SCOPE_GLOBAL), "flush the header to disk");
-  std::error_code ec;
-  std::filesystem::rename(staging, h5_path, ec);  // an open HDF5 file keeps working under its new name
-  if (ec)
-    throw OutputError(h5_path, "rename from " + staging.filename().string() + " failed: " + ec.message());
+  try {
+    m.file = Hid(m.make(H5Fcreate(staging.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
+                        "cannot create HDF5 file " + staging.filename().string()),
+                 H5Fclose);
+    Hid root(m.make(H5Gopen2(m.file, "/", H5P_DEFAULT), "open /"), H5Gclose);
+    m.attr_string(root, "format", "sphfrac-run");
+    m.attr_int64(root, "format_version", 1);
+    m.attr_int64(root, "dimension", info.dimension);
+    m.attr_double(root, "spacing", info.spacing);
+    m.attr_double(root, "smoothing_length", info.smoothing_length);
+    m.attr_uint64(root, "seed", info.seed);
+    m.attr_string(root, "version", info.version);
+    m.attr_string(root, "scene_file", info.scene_file);
+    m.write_scene(info.scene_toml);
+    Hid frames(m.make(H5Gcreate2(m.file, "/frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /frames"),
+               H5Gclose);
+    Hid series(m.make(H5Gcreate2(m.file, "/timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                      "create /timeseries"),
+               H5Gclose);
+    m.attr_strings(series, "dt_limiter_names", info.limiter_names);
+    m.ok(H5Fflush(m.file, H5F_SCOPE_GLOBAL), "flush the header");
+    std::error_code ec;
+    std::filesystem::rename(staging, h5_path, ec);  // an open HDF5 file keeps working under its new name
+    if (ec)
+      throw OutputError(h5_path, "rename from " + staging.filename().string() + " failed: " + ec.message());
+  } catch (...) {
+    m.file.reset();  // a half-made staging file is of no use to anyone
+    std::error_code ignored;
+    std::filesystem::remove(staging, ignored);
+    throw;
+  }
   flush();  // an empty run is already a valid file with a valid (empty) XDMF
 }
 

@@ -196,7 +196,7 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
   }
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
   fit(out.j, out.offset[n]);
-  // Pass 2: fill, then put each particle's neighbours in ascending order (the canonical order).
+  // Pass 2: fill, then put each row (its neighbours j > i) in ascending order (the canonical order).
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t k = out.offset[i];

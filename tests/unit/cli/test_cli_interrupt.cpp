@@ -129,7 +129,9 @@ TEST(CliInterrupt, KillTheMomentTheRunFileAppearsLeavesAReadableFile) {
       ::_exit(127);
     }
     int status = 0;
-    while (!fs::exists(h5) && ::waitpid(pid, &status, WNOHANG) == 0) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (!fs::exists(h5) && ::waitpid(pid, &status, WNOHANG) == 0 &&
+           std::chrono::steady_clock::now() < deadline) {
     }
     ::kill(pid, SIGKILL);
     ::waitpid(pid, &status, 0);

@@ -305,3 +305,20 @@ TEST_F(RunWriterTest, UncreatableFileThrowsWithPathAndReason) {
     EXPECT_NE(e.reason().find("No such file"), std::string::npos) << e.what();
   }
 }
+
+// A run file that cannot be put in place (here a non-empty directory holds its name) is an
+// OutputError naming it, and the half-made staging file is removed: nothing is left behind.
+TEST_F(RunWriterTest, FailedCreationLeavesNoStagingFile) {
+  const fs::path h5 = dir_ / "run.h5";
+  fs::create_directories(h5 / "occupied");
+  try {
+    RunWriter w(h5, test_info());
+    FAIL() << "no exception";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(e.path(), h5);
+    EXPECT_NE(e.reason().find("rename"), std::string::npos) << e.what();
+  }
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(dir_)) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"run.h5"});
+}

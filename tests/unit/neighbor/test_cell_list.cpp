@@ -128,6 +128,10 @@ TEST(CellList, TransposeIsTheSameOnOneAndTwoThreads) {
   EXPECT_EQ(one.lower_offset, two.lower_offset);
   EXPECT_EQ(one.lower_i, two.lower_i);
   EXPECT_EQ(one.lower_pair, two.lower_pair);
+  // Three blocks of unequal size (built in parallel, checked against the plain double loop).
+  omp_set_num_threads(3);
+  expect_full_view<2>(x, k, {});
+  omp_set_num_threads(before);
 }
 
 }  // namespace
