@@ -10,6 +10,7 @@
 #include <fstream>
 #include <random>
 #include <thread>
+#include <vector>
 
 #include "analysis/io/read_particles.hpp"
 
@@ -66,6 +67,36 @@ void stop_run_with(int sig) {
   fs::remove_all(dir);
 }
 
+// `sphfrac run` of the paper disc at 300 particles into a fresh `dir`, its output silenced and
+// no restart data, with `extra` options; returns the child's pid (negative if fork failed).
+pid_t start_small_disc_run(const fs::path& dir, const std::vector<std::string>& extra) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::vector<std::string> args{SPHFRAC_BINARY,
+                                "run",
+                                std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml",
+                                "-o",
+                                dir.string(),
+                                "-q",
+                                "--set",
+                                "target_count=300",
+                                "--checkpoint-every",
+                                "-1"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    ::execv(SPHFRAC_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
 }  // namespace
 
 TEST(CliInterrupt, SigtermEndsTheRunWithAValidFile) { stop_run_with(SIGTERM); }
@@ -76,24 +107,12 @@ TEST(CliInterrupt, SigtermEndsTheRunWithAValidFile) { stop_run_with(SIGTERM); }
 // such kills left a file that did not read.
 TEST(CliInterrupt, KillDuringFrameWritesLeavesAReadableFile) {
   const fs::path dir = fs::temp_directory_path() / ("sphfrac_kill_frames_" + std::to_string(::getpid()));
-  const std::string scene = std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml";
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> ms(100, 700);
   int killed = 0;
   for (int trial = 0; trial < 8; ++trial) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    std::fflush(stdout);
-    const pid_t pid = ::fork();
+    const pid_t pid = start_small_disc_run(dir, {"--set", "time.end=2e-4", "--set", "output.every=2e-6"});
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      std::freopen("/dev/null", "w", stdout);
-      std::freopen("/dev/null", "w", stderr);
-      ::execl(SPHFRAC_BINARY, SPHFRAC_BINARY, "run", scene.c_str(), "-o", dir.c_str(), "-q", "--set",
-              "target_count=300", "--set", "time.end=2e-4", "--set", "output.every=2e-6",
-              "--checkpoint-every", "-1", nullptr);
-      ::_exit(127);
-    }
     std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
     ::kill(pid, SIGKILL);
     int status = 0;
@@ -113,21 +132,10 @@ TEST(CliInterrupt, KillDuringFrameWritesLeavesAReadableFile) {
 // such kills left a file with no HDF5 signature (and under ASan a random kill now and then did).
 TEST(CliInterrupt, KillTheMomentTheRunFileAppearsLeavesAReadableFile) {
   const fs::path dir = fs::temp_directory_path() / ("sphfrac_kill_appear_" + std::to_string(::getpid()));
-  const std::string scene = std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml";
   const std::string h5 = (dir / "disc.h5").string();
   for (int trial = 0; trial < 4; ++trial) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    std::fflush(stdout);
-    const pid_t pid = ::fork();
+    const pid_t pid = start_small_disc_run(dir, {});
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      std::freopen("/dev/null", "w", stdout);
-      std::freopen("/dev/null", "w", stderr);
-      ::execl(SPHFRAC_BINARY, SPHFRAC_BINARY, "run", scene.c_str(), "-o", dir.c_str(), "-q", "--set",
-              "target_count=300", "--checkpoint-every", "-1", nullptr);
-      ::_exit(127);
-    }
     int status = 0;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (!fs::exists(h5) && ::waitpid(pid, &status, WNOHANG) == 0 &&
