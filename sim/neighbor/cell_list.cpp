@@ -52,7 +52,9 @@ void build_transpose(NeighborList<D>& out) {
   // A counting sort by j, in parallel over contiguous blocks of rows: each block counts its pairs per
   // j, and its cursors start after the earlier blocks' pairs. Within each j the pairs then come in
   // ascending row order, whatever the number of blocks.
-  const int blocks = n >= kMinParallelParticles ? omp_get_max_threads() : 1;
+  // At most 8 blocks: the scratch is blocks x n counters and their prefix is serial, so more
+  // blocks would cost memory and serial time on a many-core machine for little gain.
+  const int blocks = n >= kMinParallelParticles ? std::min(omp_get_max_threads(), 8) : 1;
   out.cursor.assign(static_cast<std::size_t>(blocks) * n, 0);
 #pragma omp parallel num_threads(blocks)
   {
