@@ -17,10 +17,10 @@ template <int D>
 struct PairView {
   std::uint32_t j;
   std::uint32_t k;  ///< the pair's index in the row arrays (for per-pair values a sweep keeps)
-  Vec<D> dx;      ///< x_i - x_j (minimum image on periodic axes)
-  double r;       ///< |x_i - x_j|
-  double w;       ///< W(r, h)
-  Vec<D> grad_w;  ///< grad_i W_ij = dW/dr * dx / r
+  Vec<D> dx;        ///< x_i - x_j (minimum image on periodic axes)
+  double r;         ///< |x_i - x_j|
+  double w;         ///< W(r, h)
+  Vec<D> grad_w;    ///< grad_i W_ij = dW/dr * dx / r
 };
 
 template <int D>
