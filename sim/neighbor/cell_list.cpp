@@ -22,15 +22,6 @@ inline void fill_pair(NeighborList<D>& out, std::size_t k, std::uint32_t j, cons
   out.grad_w[k] = d * dw_over_r;
 }
 
-/// resize() that grows capacity by an eighth, not the library's doubling: the pair arrays are most
-/// of the memory, and a pair count that creeps up during a run would otherwise leave them with up
-/// to twice the room they need.
-template <class V>
-void fit(V& v, std::size_t n) {
-  if (n > v.capacity()) v.reserve(n + n / 8);
-  v.resize(n);
-}
-
 template <int D>
 void resize_pairs(NeighborList<D>& out, std::size_t n) {
   fit(out.j, n);
@@ -55,13 +46,14 @@ void build_transpose(NeighborList<D>& out) {
   // At most 8 blocks: the scratch is blocks x n counters and their prefix is serial, so more
   // blocks would cost memory and serial time on a many-core machine for little gain.
   const int blocks = n >= kMinParallelParticles ? std::min(omp_get_max_threads(), 8) : 1;
-  out.cursor.assign(static_cast<std::size_t>(blocks) * n, 0);
+  fit(out.cursor, static_cast<std::size_t>(blocks) * n);
 #pragma omp parallel num_threads(blocks)
   {
     const std::size_t b = static_cast<std::size_t>(omp_get_thread_num()),
                       used = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t lo = n * b / used, hi = n * (b + 1) / used;
     std::uint32_t* cursor = out.cursor.data() + b * n;
+    std::fill(cursor, cursor + n, 0u);  // each block clears its own counters
     for (std::size_t i = lo; i < hi; ++i)
       for (std::uint32_t k = out.offset[i]; k < out.offset[i + 1]; ++k) ++cursor[out.j[k]];
 #pragma omp barrier

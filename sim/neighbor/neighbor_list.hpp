@@ -62,6 +62,15 @@ struct NeighborList {
   }
 };
 
+/// resize() that grows capacity by an eighth, not the library's doubling: the pair arrays are most
+/// of the memory, and a pair count that creeps up during a run would otherwise leave them with up
+/// to twice the room they need.
+template <class V>
+void fit(V& v, std::size_t n) {
+  if (n > v.capacity()) v.reserve(n + n / 8);
+  v.resize(n);
+}
+
 /// Fills the transpose (lower_*) from the rows; deterministic for any thread count.
 template <int D>
 void build_transpose(NeighborList<D>& out);

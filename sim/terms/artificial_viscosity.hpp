@@ -22,7 +22,7 @@ class ArtificialViscosity final : public Term<D> {
     const std::size_t n = p.size();
     // Pi_ij = Pi_ji (the same numbers in either order), so it is computed once per pair, in the
     // row of the pair's lower index; then every particle gathers its pairs' terms.
-    if (pi_.size() < nl.j.size()) pi_.resize(nl.j.size() + nl.j.size() / 8);
+    fit(pi_, nl.j.size());
     double mu_max = 0;
 #pragma omp parallel if (n >= kMinParallelParticles)
     {
