@@ -11,24 +11,17 @@ namespace sim {
 namespace {
 
 template <int D>
-inline void fill_pair(NeighborList<D>& out, std::size_t k, std::uint32_t j, const Vec<D>& d, double r,
+inline void fill_pair(NeighborList<D>& out, std::size_t k, std::uint32_t j, double r,
                       const Kernel<D>& kernel) {
-  double w, dw_over_r;
-  kernel.w_and_dw_over_r(r, w, dw_over_r);
   out.j[k] = j;
-  out.dx[k] = d;
-  out.r[k] = r;
-  out.w[k] = w;
-  out.grad_w[k] = d * dw_over_r;
+  kernel.w_and_dw_over_r(r, out.w[k], out.dw_over_r[k]);
 }
 
 template <int D>
 void resize_pairs(NeighborList<D>& out, std::size_t n) {
   fit(out.j, n);
-  fit(out.dx, n);
-  fit(out.r, n);
   fit(out.w, n);
-  fit(out.grad_w, n);
+  fit(out.dw_over_r, n);
 }
 
 }  // namespace
@@ -237,10 +230,11 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
       const std::uint32_t j = candidates.j[c];
       const Vec<D> d = separation(i, j);
       const double r2 = d.squaredNorm();
-      if (r2 < support2) fill_pair(out, k++, j, d, std::sqrt(r2), kernel);
+      if (r2 < support2) fill_pair(out, k++, j, std::sqrt(r2), kernel);
     }
   }
   build_transpose(out);
+  out.attach(x, box);
 }
 
 template <int D>
@@ -265,11 +259,12 @@ void brute_force_neighbors(const std::vector<Vec<D>>& x, const Kernel<D>& kernel
       if (d.squaredNorm() >= support2) continue;
       const std::size_t k = out.j.size();
       resize_pairs(out, k + 1);
-      fill_pair(out, k, static_cast<std::uint32_t>(j), d, d.norm(), kernel);
+      fill_pair(out, k, static_cast<std::uint32_t>(j), d.norm(), kernel);
     }
     out.offset[i + 1] = static_cast<std::uint32_t>(out.j.size());
   }
   build_transpose(out);
+  out.attach(x, box);
 }
 
 template void build_transpose<2>(NeighborList<2>&);

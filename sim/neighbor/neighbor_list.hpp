@@ -1,14 +1,18 @@
 #pragma once
-// A half neighbour list: each pair once (row i holds its neighbours j > i) with the pair geometry
-// computed once per step, plus the transpose (for each i, the pairs of rows j < i that hold it).
-// Sweeps see every neighbour through for_each_neighbor(): the transposed pairs first, then the
-// row, i.e. all neighbours in ascending j (the canonical order), with the geometry of the i -> j
-// direction. Reversing a pair only negates dx and grad W, which is exact, so every sum comes out
-// bit for bit as over a full list, and no sweep writes to another particle (no race, no reduction).
+// A half neighbour list: each pair once (row i holds its neighbours j > i) with its kernel values
+// W and (dW/dr)/r computed once per step, plus the transpose (for each i, the pairs of rows j < i
+// that hold it). Sweeps see every neighbour through for_each_neighbor(): the transposed pairs
+// first, then the row, i.e. all neighbours in ascending j (the canonical order), with the geometry
+// of the i -> j direction. dx is not stored but recomputed from the positions the list was built
+// for (16 B per pair fetched either way, and the pair arrays are most of the memory); grad W is
+// dx (dW/dr)/r, as the search computes it. x_i - x_j = -(x_j - x_i) exactly, so every sum comes
+// out bit for bit as over a full list with stored geometry, and no sweep writes to another
+// particle (no race, no reduction).
 #include <cstdint>
 #include <vector>
 
 #include "sim/core/types.hpp"
+#include "sim/neighbor/periodic_box.hpp"
 
 namespace sim {
 
@@ -18,8 +22,7 @@ struct PairView {
   std::uint32_t j;
   std::uint32_t k;  ///< the pair's index in the row arrays (for per-pair values a sweep keeps)
   Vec<D> dx;        ///< x_i - x_j (minimum image on periodic axes)
-  double r;         ///< |x_i - x_j|
-  double w;         ///< W(r, h)
+  double w;         ///< W(r, h), r = |x_i - x_j|
   Vec<D> grad_w;    ///< grad_i W_ij = dW/dr * dx / r
 };
 
@@ -27,14 +30,16 @@ template <int D>
 struct NeighborList {
   std::vector<std::uint32_t> offset;  ///< the pairs of row i are [offset[i], offset[i+1])
   std::vector<std::uint32_t> j;       ///< the row's neighbour, j > i
-  std::vector<Vec<D>> dx;             ///< x_i - x_j of the row's pair
-  std::vector<double> r;              ///< |x_i - x_j|
   std::vector<double> w;              ///< W(r, h)
-  std::vector<Vec<D>> grad_w;         ///< grad_i W_ij, for the row's particle i
+  std::vector<double> dw_over_r;      ///< (dW/dr) / r: grad_i W_ij = (x_i - x_j) dw_over_r
   // Transpose: particle j's neighbours i < j are lower_i[lower_offset[j] .. lower_offset[j+1]),
   // ascending, and their pair is lower_pair[...] (an index into the row arrays).
   std::vector<std::uint32_t> lower_offset, lower_i, lower_pair;
   std::vector<std::uint32_t> cursor;  ///< scratch of build_transpose (kept: no allocation per step)
+  /// The positions the list was built for (the caller's array, unchanged until the next build: the
+  /// solver moves particles only between builds) and the box their separations wrap in.
+  const Vec<D>* x = nullptr;
+  PeriodicBox<D> box;
 
   std::size_t particles() const { return offset.empty() ? 0 : offset.size() - 1; }
   /// Pairs counted in both directions (the neighbour count summed over particles).
@@ -42,24 +47,46 @@ struct NeighborList {
   std::uint32_t neighbors(std::size_t i) const {
     return offset[i + 1] - offset[i] + lower_offset[i + 1] - lower_offset[i];
   }
+  /// x_i - x_j, minimum image on periodic axes (as the search computed it).
+  Vec<D> separation(std::size_t i, std::uint32_t other) const {
+    const Vec<D> d = x[i] - x[other];
+    return periodic_ ? box.wrap(d) : d;
+  }
   /// Calls f(PairView) for every neighbour of i, in ascending j.
   template <class F>
   void for_each_neighbor(std::size_t i, F&& f) const {
-    for (std::uint32_t q = lower_offset[i]; q < lower_offset[i + 1]; ++q) {
-      const std::uint32_t k = lower_pair[q];
-      f(PairView<D>{lower_i[q], k, -dx[k], r[k], w[k], -grad_w[k]});
-    }
-    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k)
-      f(PairView<D>{j[k], k, dx[k], r[k], w[k], grad_w[k]});
+    if (periodic_)
+      visit<true>(i, f);
+    else
+      visit<false>(i, f);
+  }
+  /// Record the positions and box the pairs are for (every search calls this).
+  void attach(const std::vector<Vec<D>>& positions, const PeriodicBox<D>& b) {
+    x = positions.data();
+    box = b;
+    periodic_ = b.any();
   }
   /// Bytes held (for the memory report).
   std::size_t bytes() const {
     return (offset.capacity() + j.capacity() + lower_offset.capacity() + lower_i.capacity() +
             lower_pair.capacity() + cursor.capacity()) *
                sizeof(std::uint32_t) +
-           (dx.capacity() + grad_w.capacity()) * sizeof(Vec<D>) +
-           (r.capacity() + w.capacity()) * sizeof(double);
+           (w.capacity() + dw_over_r.capacity()) * sizeof(double);
   }
+
+ private:
+  template <bool Periodic, class F>
+  void visit(std::size_t i, F& f) const {
+    const Vec<D> xi = x[i];
+    auto view = [&](std::uint32_t other, std::uint32_t k) {
+      Vec<D> d = xi - x[other];
+      if constexpr (Periodic) d = box.wrap(d);
+      return PairView<D>{other, k, d, w[k], d * dw_over_r[k]};
+    };
+    for (std::uint32_t q = lower_offset[i]; q < lower_offset[i + 1]; ++q) f(view(lower_i[q], lower_pair[q]));
+    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) f(view(j[k], k));
+  }
+  bool periodic_ = false;
 };
 
 /// resize() that grows capacity by an eighth, not the library's doubling: the pair arrays are most

@@ -32,8 +32,10 @@ class ArtificialViscosity final : public Term<D> {
           const std::uint32_t j = nl.j[k];
           // Receding pairs (v_ij . x_ij >= 0) get mu = 0, hence Pi_ij = 0 and a zero contribution:
           // no branch, which the approach/recede pattern would mispredict.
-          const double vr = std::min((p.v[i] - p.v[j]).dot(nl.dx[k]), 0.0);
-          const double mu = h * vr / (nl.r[k] * nl.r[k] + eta2h2);
+          const Vec<D> dx = nl.separation(i, j);
+          const double r = std::sqrt(dx.squaredNorm());  // as the search computed r (r * r != |dx|^2)
+          const double vr = std::min((p.v[i] - p.v[j]).dot(dx), 0.0);
+          const double mu = h * vr / (r * r + eta2h2);
           const double c_ij = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
           const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
           pi_[k] = (-cfg_.alpha * c_ij * mu + cfg_.beta * mu * mu) / rho_ij;

@@ -20,9 +20,8 @@ void compare(const std::vector<sim::Vec<D>>& x, const sim::Kernel<D>& k, const s
   // Same neighbours in the same (ascending) order, with the same pair data.
   ASSERT_EQ(a.j, b.j);
   for (std::size_t q = 0; q < a.j.size(); ++q) {
-    EXPECT_NEAR(a.r[q], b.r[q], 1e-14);
     EXPECT_NEAR(a.w[q], b.w[q], 1e-12 * std::abs(b.w[q]) + 1e-300);
-    EXPECT_TRUE((a.grad_w[q] - b.grad_w[q]).norm() <= 1e-12 * (1 + b.grad_w[q].norm()));
+    EXPECT_NEAR(a.dw_over_r[q], b.dw_over_r[q], 1e-12 * std::abs(b.dw_over_r[q]) + 1e-300);
   }
 }
 
@@ -85,7 +84,7 @@ void expect_full_view(const std::vector<sim::Vec<D>>& x, const sim::Kernel<D>& k
       double w, dw_over_r;
       k.w_and_dw_over_r(std::sqrt(d.squaredNorm()), w, dw_over_r);
       EXPECT_EQ(q.dx, d);
-      EXPECT_EQ(q.r, std::sqrt(d.squaredNorm()));
+      EXPECT_EQ(nl.separation(i, q.j), d);
       EXPECT_EQ(q.w, w);
       EXPECT_EQ(q.grad_w, sim::Vec<D>(d * dw_over_r));
     }

@@ -1,10 +1,10 @@
 // The Verlet list gives bit for bit the cell list's neighbour list at every step while particles
 // move, searches again only when some particle has moved half the skin, and never misses a pair.
-#include "sim/neighbor/verlet_list.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
+
+#include "sim/neighbor/verlet_list.hpp"
 
 namespace {
 
@@ -12,9 +12,8 @@ template <int D>
 void expect_identical(const sim::NeighborList<D>& a, const sim::NeighborList<D>& b) {
   ASSERT_EQ(a.offset, b.offset);
   ASSERT_EQ(a.j, b.j);
-  EXPECT_EQ(a.r, b.r);
   EXPECT_EQ(a.w, b.w);
-  for (std::size_t q = 0; q < a.j.size(); ++q) ASSERT_EQ(a.grad_w[q], b.grad_w[q]);
+  EXPECT_EQ(a.dw_over_r, b.dw_over_r);
 }
 
 // Random walk of a random cloud: compare with a fresh cell-list search at every step.
@@ -58,8 +57,6 @@ TEST(VerletList, SameAsCellListAcrossPeriodicBoundaries) {
 
 TEST(VerletList, SameAsCellList3D) { walk<3>({}, 0.004, 20); }
 
-TEST(VerletList, StillParticlesAreSearchedOnce) {
-  EXPECT_EQ(walk<2>({}, 0.0, 10), 1);
-}
+TEST(VerletList, StillParticlesAreSearchedOnce) { EXPECT_EQ(walk<2>({}, 0.0, 10), 1); }
 
 }  // namespace
