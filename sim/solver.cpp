@@ -172,14 +172,14 @@ StepInfo Solver<D>::step() {
 template <int D>
 StepInfo Solver<D>::advance() {
   // The state that passed the last health check (copies into existing capacity: no allocation).
+  // Only the state proper: restore_last_good() recomputes what derives from it.
   const auto copy0 = std::chrono::steady_clock::now();
   // One parallel region for all fields (each field's loop without a barrier): element copies,
   // the same bytes as a vector assignment.
   const std::size_t count = p_.size();
-  for_each_evolving_field<D>(
-      [&](const char*, auto field) { (last_good_.p.*field).resize((p_.*field).size()); });
+  for_each_state_field<D>([&](const char*, auto field) { (last_good_.p.*field).resize((p_.*field).size()); });
 #pragma omp parallel if (count >= kMinParallelParticles)
-  for_each_evolving_field<D>([&](const char*, auto field) {
+  for_each_state_field<D>([&](const char*, auto field) {
     const auto& from = p_.*field;
     auto& to = last_good_.p.*field;
 #pragma omp for schedule(static) nowait
@@ -234,11 +234,14 @@ StepInfo Solver<D>::advance() {
 template <int D>
 void Solver<D>::restore_last_good() {
   if (!last_good_.valid) return;  // no step taken yet: the state is the initial one
-  for_each_evolving_field<D>([&](const char*, auto field) { (p_.*field).swap(last_good_.p.*field); });
+  for_each_state_field<D>([&](const char*, auto field) { (p_.*field).swap(last_good_.p.*field); });
   last_good_.valid = false;
   time_ = last_good_.time;
   last_dt_ = last_good_.last_dt;
   steps_ = last_good_.steps;
+  // Pairs, stress, forces and rates from the restored state: what the last good step had
+  // computed, recomputed (as after a restart), bit for bit.
+  evaluate_forces();
 }
 
 namespace {

@@ -145,7 +145,7 @@ class Solver {
   double e0_ = 0, dt0_ = 0;
   double health_seconds_ = 0;
   Vec<D> region_min_, region_max_;
-  /// The state that passed the last health check: the evolving fields (for_each_evolving_field).
+  /// The state that passed the last health check (for_each_state_field).
   struct Saved {
     Particles<D> p;
     double time = 0, last_dt = 0;

@@ -74,17 +74,27 @@ struct Particles {
   }
 };
 
-/// Every field a step changes, by name, as a pointer to member (ids, masses, flaw lists and the
-/// per-evaluation kernel-gradient correction are fixed or recomputed): the solver's last-good copy
-/// and its restart data visit exactly these.
+/// The state a step starts from, by name, as a pointer to member: every other field a step changes
+/// is recomputed from it by a force evaluation (acceleration, pressure, sound speed, stress,
+/// artificial stress, effective strain, damage rate) or by the next step's rates before it is read
+/// (drho, dS). The solver's last-good copy holds exactly these.
+template <int D, class F>
+void for_each_state_field(F&& f) {
+  using P = Particles<D>;
+  f("x", &P::x), f("v", &P::v), f("rho", &P::rho), f("S", &P::S);
+  f("damage", &P::damage), f("damage_root", &P::damage_root);
+}
+
+/// Every field a step changes (ids, masses, flaw lists and the per-evaluation kernel-gradient
+/// correction are fixed or recomputed): the state and what is derived from it. The restart data
+/// holds all of them.
 template <int D, class F>
 void for_each_evolving_field(F&& f) {
   using P = Particles<D>;
-  f("x", &P::x), f("v", &P::v), f("a", &P::a);
-  f("rho", &P::rho), f("drho", &P::drho), f("pressure", &P::pressure), f("sound_speed", &P::sound_speed);
-  f("stress", &P::stress), f("S", &P::S), f("dS", &P::dS), f("R", &P::R);
-  f("damage", &P::damage), f("damage_root", &P::damage_root), f("damage_root_rate", &P::damage_root_rate);
-  f("effective_strain", &P::effective_strain);
+  for_each_state_field<D>(f);
+  f("a", &P::a), f("drho", &P::drho), f("pressure", &P::pressure), f("sound_speed", &P::sound_speed);
+  f("stress", &P::stress), f("dS", &P::dS), f("R", &P::R);
+  f("damage_root_rate", &P::damage_root_rate), f("effective_strain", &P::effective_strain);
 }
 
 }  // namespace sim

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "analysis/io/read_particles.hpp"
 #include "sim/build.hpp"
@@ -132,6 +133,38 @@ TEST(Health, RestoreLastGoodPutsBackTheStateBeforeTheFailedStep) {
   solver->restore_last_good();
   EXPECT_EQ(solver->time(), t_before);
   for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(solver->particles().x[i], before.x[i]);
+}
+
+// The last-good copy holds only the state proper (for_each_state_field); the rest is recomputed on
+// restore. Rolling back a step of the paper disc, damage growing, must give every evolving field
+// back bit for bit but the rates of the step taken from it (drho, dS), which the next step
+// recomputes before reading them.
+TEST(Health, RestoreLastGoodRecomputesEveryDerivedFieldBitForBit) {
+  const auto scene =
+      sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml", {"output.dir=\"/tmp\""});
+  auto solver = sim::build_solver<2>(scene);
+  for (int k = 0; k < 300; ++k) solver->step();
+  const sim::Particles<2> before = solver->particles();
+  const double t_before = solver->time();
+  const auto steps_before = solver->steps();
+  solver->step();
+  solver->restore_last_good();
+  EXPECT_EQ(solver->time(), t_before);
+  EXPECT_EQ(solver->steps(), steps_before);
+  double max_damage = 0;
+  for (double d : before.damage) max_damage = std::max(max_damage, d);
+  EXPECT_GT(max_damage, 0.0);  // the rollback covered damage growth, not just free flight
+  const auto& after = solver->particles();
+  int compared = 0;
+  sim::for_each_evolving_field<2>([&](const char* name, auto field) {
+    if (std::string(name) == "drho" || std::string(name) == "dS") return;
+    ASSERT_EQ((after.*field).size(), (before.*field).size()) << name;
+    ASSERT_FALSE((after.*field).empty()) << name;
+    for (std::size_t i = 0; i < (before.*field).size(); ++i)
+      ASSERT_TRUE((after.*field)[i] == (before.*field)[i]) << name << " of particle " << i;
+    ++compared;
+  });
+  EXPECT_EQ(compared, 13);
 }
 
 TEST(Health, StoppedRunWritesTheLastGoodFrameAndNoNaN) {
