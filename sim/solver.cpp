@@ -55,6 +55,7 @@ double seconds_since(Clock::time_point& t0) {
 
 template <int D>
 void Solver<D>::evaluate_forces() {
+  ++state_version_;
   const ScopedThreads threads(tuner_.threads());
   if (term_seconds_.size() != terms_.size()) term_seconds_.assign(terms_.size(), 0.0);
   auto t0 = Clock::now();
@@ -495,6 +496,7 @@ std::vector<std::pair<std::string, double>> Solver<D>::time_by_part() const {
 
 template <int D>
 Energies Solver<D>::energies() const {
+  if (energies_version_ == state_version_) return energies_;
   // Also called between steps (diagnostics): on the tuner's count too, or a one-thread run would
   // wake, and spin, the second thread once a step.
   const ScopedThreads threads(tuner_.threads());
@@ -522,6 +524,8 @@ Energies Solver<D>::energies() const {
     e.elastic += t[1];
     e.elastic += t[2];  // + 0.0 where there is no shear modulus: the sum is unchanged
   }
+  energies_ = e;
+  energies_version_ = state_version_;
   return e;
 }
 

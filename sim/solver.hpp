@@ -2,6 +2,7 @@
 // The time integrator and step assembly. The solver owns the particles, a neighbour search and
 // the list of terms the scene asked for; it knows no scene format and writes no files.
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -75,7 +76,11 @@ class Solver {
   const ThreadTuner& thread_tuner() const { return tuner_; }
 
   const Particles<D>& particles() const { return p_; }
-  Particles<D>& particles() { return p_; }
+  /// For changing the state by hand (then call evaluate_forces()); drops the cached diagnostics.
+  Particles<D>& particles() {
+    ++state_version_;
+    return p_;
+  }
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   const std::vector<std::unique_ptr<Term<D>>>& terms() const { return terms_; }
@@ -83,7 +88,8 @@ class Solver {
   const SolverSetup<D>& setup() const { return setup_; }
   const NeighborList<D>& pairs() const { return pairs_; }
 
-  /// Kinetic energy and elastic energy of the stress the particles carry: per particle
+  /// Kinetic energy and elastic energy of the stress the particles carry (computed once per state:
+  /// the health check and the time-series row of a step share it): per particle
   ///   m u_EOS(rho*(p)) + V S:S / (4G), p the carried mean pressure, rho* the density whose EOS
   ///   pressure is p (u_EOS = int p/rho^2 drho; = V p^2/(2K) for small strains), S the carried deviator.
   Energies energies() const;
@@ -134,6 +140,11 @@ class Solver {
   std::vector<MatD<D>> scaled_stress_;  ///< sigma_i B_i^T / rho_i^2 of the momentum sweep (scratch)
   mutable std::vector<std::array<double, 3>>
       energy_terms_;  ///< energies(): kinetic, volumetric, deviatoric (scratch)
+  // Every change of state goes through evaluate_forces() or the non-const particles(), which count
+  // it here; energies() is recomputed only for a state it has not seen.
+  std::uint64_t state_version_ = 0;
+  mutable std::uint64_t energies_version_ = ~std::uint64_t{0};
+  mutable Energies energies_;
   double time_ = 0;
   double last_dt_ = 0;  ///< previous step; v holds v_{n-1/2} = v_n - last_dt/2 a_n
   std::int64_t steps_ = 0;
