@@ -277,7 +277,7 @@ constexpr std::size_t components() {
 
 template <int D>
 void Solver<D>::save_state(io::RestartState& s) const {
-  for_each_evolving_field<D>(
+  for_each_state_field<D>(
       [&](const char* name, auto field) { s.arrays[std::string("particles.") + name] = flatten(p_.*field); });
   s.scalars["solver.time"] = time_;
   s.scalars["solver.last_dt"] = last_dt_;
@@ -297,7 +297,7 @@ void Solver<D>::load_state(const io::RestartState& s) {
   if (scalar("solver.particles") != static_cast<double>(p_.size()))
     throw std::invalid_argument(
         fmt::format("{} particles saved, the scene makes {}", scalar("solver.particles"), p_.size()));
-  for_each_evolving_field<D>([&](const char* name, auto field) {
+  for_each_state_field<D>([&](const char* name, auto field) {
     auto& v = p_.*field;
     using T = typename std::decay_t<decltype(v)>::value_type;
     const auto it = s.arrays.find(std::string("particles.") + name);

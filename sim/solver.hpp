@@ -109,7 +109,7 @@ class Solver {
   /// After a SolverError from step(): put back the state that last passed the health checks (the
   /// particles, time and step count before the failed step), so that it can be written as a frame.
   void restore_last_good();
-  /// Everything needed to continue this run bit for bit (evolving fields, clock, step count, the
+  /// Everything needed to continue this run bit for bit (the state fields, clock, step count, the
   /// terms' own state), for the restart file. Fixed data (ids, masses, flaws) comes from the scene.
   void save_state(io::RestartState& state) const;
   /// Puts a saved state into a solver built from the same scene, then evaluates the forces.

@@ -34,8 +34,8 @@ struct Particles {
   // Optional: kernel-gradient correction B_i, recomputed at every force evaluation ("corrected"
   // velocity gradient). The stress rate and the deviatoric part of the momentum sweep use it.
   std::vector<MatD<D>> gradient_correction;
-  // Optional: artificial stress tensor ("artificial_stress").
-  std::vector<Mat3> R;
+  // Optional: artificial stress tensor ("artificial_stress"), its D x D block (the only part that acts).
+  std::vector<MatD<D>> R;
   // Optional: damage ("damage"). We integrate D^(1/3) (eq. 1 of the paper) or D^(1/d) (Benz & Asphaug).
   std::vector<double> damage, damage_root, damage_root_rate;  // damage_root = D^(1/q), q from the growth law
   std::vector<double> strain_threshold;                       ///< activation strain eps_min per particle
@@ -77,24 +77,12 @@ struct Particles {
 /// The state a step starts from, by name, as a pointer to member: every other field a step changes
 /// is recomputed from it by a force evaluation (acceleration, pressure, sound speed, stress,
 /// artificial stress, effective strain, damage rate) or by the next step's rates before it is read
-/// (drho, dS). The solver's last-good copy holds exactly these.
+/// (drho, dS). The solver's last-good copy and the restart data hold exactly these.
 template <int D, class F>
 void for_each_state_field(F&& f) {
   using P = Particles<D>;
   f("x", &P::x), f("v", &P::v), f("rho", &P::rho), f("S", &P::S);
   f("damage", &P::damage), f("damage_root", &P::damage_root);
-}
-
-/// Every field a step changes (ids, masses, flaw lists and the per-evaluation kernel-gradient
-/// correction are fixed or recomputed): the state and what is derived from it. The restart data
-/// holds all of them.
-template <int D, class F>
-void for_each_evolving_field(F&& f) {
-  using P = Particles<D>;
-  for_each_state_field<D>(f);
-  f("a", &P::a), f("drho", &P::drho), f("pressure", &P::pressure), f("sound_speed", &P::sound_speed);
-  f("stress", &P::stress), f("dS", &P::dS), f("R", &P::R);
-  f("damage_root_rate", &P::damage_root_rate), f("effective_strain", &P::effective_strain);
 }
 
 }  // namespace sim

@@ -35,13 +35,14 @@ class ArtificialStress final : public Term<D> {
  public:
   explicit ArtificialStress(const ArtificialStressConfig& c) : cfg_(c) {}
   std::string name() const override { return "artificial_stress"; }
-  void allocate(Particles<D>& p) override { p.R.assign(p.size(), Mat3::Zero()); }
+  void allocate(Particles<D>& p) override { p.R.assign(p.size(), MatD<D>::Zero()); }
   void prepare(StepContext<D>& c) override {
     auto& p = c.p;
     const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i)
-      p.R[i] = artificial_stress_tensor<D>(p.stress[i], p.rho[i], cfg_.epsilon);
+      p.R[i] =
+          artificial_stress_tensor<D>(p.stress[i], p.rho[i], cfg_.epsilon).template topLeftCorner<D, D>();
     ++this->sweeps;
   }
   void forces(StepContext<D>& c) override {
@@ -54,7 +55,7 @@ class ArtificialStress final : public Term<D> {
       Vec<D> acc = Vec<D>::Zero();
       nl.for_each_neighbor(i, [&](const PairView<D>& q) {
         const double f = power(q.w / w_dx);
-        acc += p.mass[q.j] * f * ((p.R[i] + p.R[q.j]).template topLeftCorner<D, D>() * q.grad_w);
+        acc += p.mass[q.j] * f * ((p.R[i] + p.R[q.j]) * q.grad_w);
       });
       p.a[i] += acc;
     }

@@ -156,15 +156,19 @@ TEST(Health, RestoreLastGoodRecomputesEveryDerivedFieldBitForBit) {
   EXPECT_GT(max_damage, 0.0);  // the rollback covered damage growth, not just free flight
   const auto& after = solver->particles();
   int compared = 0;
-  sim::for_each_evolving_field<2>([&](const char* name, auto field) {
-    if (std::string(name) == "drho" || std::string(name) == "dS") return;
+  auto same = [&](const char* name, auto field) {
     ASSERT_EQ((after.*field).size(), (before.*field).size()) << name;
     ASSERT_FALSE((after.*field).empty()) << name;
     for (std::size_t i = 0; i < (before.*field).size(); ++i)
       ASSERT_TRUE((after.*field)[i] == (before.*field)[i]) << name << " of particle " << i;
     ++compared;
-  });
-  EXPECT_EQ(compared, 13);
+  };
+  using P = sim::Particles<2>;
+  sim::for_each_state_field<2>(same);                                                      // copied
+  same("a", &P::a), same("pressure", &P::pressure), same("sound_speed", &P::sound_speed);  // recomputed
+  same("stress", &P::stress), same("R", &P::R), same("gradient_correction", &P::gradient_correction);
+  same("damage_root_rate", &P::damage_root_rate), same("effective_strain", &P::effective_strain);
+  EXPECT_EQ(compared, 14);
 }
 
 TEST(Health, StoppedRunWritesTheLastGoodFrameAndNoNaN) {
