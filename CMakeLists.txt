@@ -10,6 +10,15 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SPHFRAC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# Off by default: the portable x86-64 build gives the same bits on every machine. On with
+# -DSPHFRAC_NATIVE=ON the compiler may use the building CPU's vector units and fused multiply-add
+# (about 16 % faster on the paper disc here, docs/performance-notes.md); the results then round
+# differently (not bit-identical to the default build, nor between CPUs) and the binary runs only
+# on CPUs like the one that built it.
+option(SPHFRAC_NATIVE "Compile for the building CPU (-march=native)" OFF)
+if(SPHFRAC_NATIVE)
+  add_compile_options(-march=native)
+endif()
 add_compile_options(-Wall -Wextra)
 if(SPHFRAC_SANITIZE)
   # No recovery: undefined behaviour fails the test instead of printing a line nobody reads.
