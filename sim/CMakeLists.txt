@@ -9,7 +9,13 @@ target_compile_definitions(sphfrac_sim PUBLIC SPDLOG_FMT_EXTERNAL)
 # The commit goes into every output file so results can be traced.
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE SPHFRAC_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(SPHFRAC_GIT_COMMIT)
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/run.cpp PROPERTIES COMPILE_DEFINITIONS
-                              SPHFRAC_GIT_COMMIT="${SPHFRAC_GIT_COMMIT}")
+if(NOT SPHFRAC_GIT_COMMIT)
+  set(SPHFRAC_GIT_COMMIT "unknown")
 endif()
+# A native build rounds differently (FMA): its files and restart data must say so, so that a
+# resume never mixes the two builds.
+if(SPHFRAC_NATIVE)
+  string(APPEND SPHFRAC_GIT_COMMIT "+native")
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/run.cpp PROPERTIES COMPILE_DEFINITIONS
+                            SPHFRAC_GIT_COMMIT="${SPHFRAC_GIT_COMMIT}")

@@ -42,8 +42,12 @@ bool step_or_stop(Solver<D>& solver, StepInfo& last, RunSummary& s, const RunOpt
     last = solver.step();
     return true;
   } catch (const SolverError& e) {
-    solver.restore_last_good();
-    write_last();
+    try {  // the health stop is the error to report, whatever happens while saving the last state
+      solver.restore_last_good();
+      write_last();
+    } catch (const std::exception& w) {
+      spdlog::error("the last good state could not be written after the health stop: {}", w.what());
+    }
     if (!opt.return_on_stop) throw;
     s.stopped = RunStop{e.check, e.quantity, e.what(), e.particle, e.time, e.step};
     return false;

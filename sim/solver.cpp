@@ -186,6 +186,7 @@ StepInfo Solver<D>::advance() {
 #pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < from.size(); ++i) to[i] = from[i];
   });
+  for (auto& t : terms_) t->keep_last_good();
   last_good_.valid = true;
   last_good_.time = time_;
   last_good_.last_dt = last_dt_;
@@ -236,6 +237,7 @@ template <int D>
 void Solver<D>::restore_last_good() {
   if (!last_good_.valid) return;  // no step taken yet: the state is the initial one
   for_each_state_field<D>([&](const char*, auto field) { (p_.*field).swap(last_good_.p.*field); });
+  for (auto& t : terms_) t->restore_last_good();
   last_good_.valid = false;
   time_ = last_good_.time;
   last_dt_ = last_good_.last_dt;

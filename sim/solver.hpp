@@ -76,7 +76,8 @@ class Solver {
   const ThreadTuner& thread_tuner() const { return tuner_; }
 
   const Particles<D>& particles() const { return p_; }
-  /// For changing the state by hand (then call evaluate_forces()); drops the cached diagnostics.
+  /// For changing the state by hand (then call evaluate_forces()); drops the cached diagnostics
+  /// when called, so a write through a reference kept from an earlier call needs evaluate_forces().
   Particles<D>& particles() {
     ++state_version_;
     return p_;
@@ -100,14 +101,17 @@ class Solver {
   std::vector<std::string> limiter_names() const;
   /// Steps will not go past this time (frame times are hit exactly).
   void set_stop(double t) { stop_ = t; }
-  /// Neighbour search and forces at the current positions (done at construction and after every drift).
-  /// Call it again after changing particle state by hand (e.g. an initial velocity field).
+  /// Neighbour search and forces at the current positions (done at construction, after every drift,
+  /// on a rollback and on loading a state). Call it after changing particle state by hand (e.g. an
+  /// initial velocity field): writes through a reference held from particles() show in energies()
+  /// and the forces only then.
   void evaluate_forces();
   /// Wall time spent so far in each part of the step, in step order: the neighbour search, the
   /// core stress and momentum sweep, each term (all its phases), and the integration.
   std::vector<std::pair<std::string, double>> time_by_part() const;
   /// After a SolverError from step(): put back the state that last passed the health checks (the
   /// particles, time and step count before the failed step), so that it can be written as a frame.
+  /// Only the state proper is copied each step; this recomputes the rest (one force evaluation).
   void restore_last_good();
   /// Everything needed to continue this run bit for bit (the state fields, clock, step count, the
   /// terms' own state), for the restart file. Fixed data (ids, masses, flaws) comes from the scene.

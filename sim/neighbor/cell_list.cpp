@@ -222,7 +222,7 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
   }
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
   resize_pairs(out, out.offset[n]);
-  // Pass 2: their geometry, computed once per pair and step for every sweep.
+  // Pass 2: their kernel values, computed once per pair and step for every sweep.
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t k = out.offset[i];

@@ -28,7 +28,7 @@ class CellList final : public NeighborSearch<D> {
   std::vector<std::uint32_t> cell_of_, cell_start_, sorted_, cursor_;
 };
 
-/// The pairs of `candidates` that lie inside the kernel support, with their geometry (r, W, grad W),
+/// The pairs of `candidates` that lie inside the kernel support, with their kernel values (W, dW/dr / r),
 /// in the candidates' order.
 template <int D>
 void fill_pairs(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, const PeriodicBox<D>& box,

@@ -4,10 +4,11 @@
 // that hold it). Sweeps see every neighbour through for_each_neighbor(): the transposed pairs
 // first, then the row, i.e. all neighbours in ascending j (the canonical order), with the geometry
 // of the i -> j direction. dx is not stored but recomputed from the positions the list was built
-// for (16 B per pair fetched either way, and the pair arrays are most of the memory); grad W is
+// for (D doubles per pair fetched either way, and the pair arrays are most of the memory); grad W is
 // dx (dW/dr)/r, as the search computes it. x_i - x_j = -(x_j - x_i) exactly, so every sum comes
 // out bit for bit as over a full list with stored geometry, and no sweep writes to another
 // particle (no race, no reduction).
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
@@ -36,21 +37,12 @@ struct NeighborList {
   // ascending, and their pair is lower_pair[...] (an index into the row arrays).
   std::vector<std::uint32_t> lower_offset, lower_i, lower_pair;
   std::vector<std::uint32_t> cursor;  ///< scratch of build_transpose (kept: no allocation per step)
-  /// The positions the list was built for (the caller's array, unchanged until the next build: the
-  /// solver moves particles only between builds) and the box their separations wrap in.
-  const Vec<D>* x = nullptr;
-  PeriodicBox<D> box;
 
   std::size_t particles() const { return offset.empty() ? 0 : offset.size() - 1; }
   /// Pairs counted in both directions (the neighbour count summed over particles).
   std::size_t pairs() const { return 2 * j.size(); }
   std::uint32_t neighbors(std::size_t i) const {
     return offset[i + 1] - offset[i] + lower_offset[i + 1] - lower_offset[i];
-  }
-  /// x_i - x_j, minimum image on periodic axes (as the search computed it).
-  Vec<D> separation(std::size_t i, std::uint32_t other) const {
-    const Vec<D> d = x[i] - x[other];
-    return periodic_ ? box.wrap(d) : d;
   }
   /// Calls f(PairView) for every neighbour of i, in ascending j.
   template <class F>
@@ -60,10 +52,20 @@ struct NeighborList {
     else
       visit<false>(i, f);
   }
-  /// Record the positions and box the pairs are for (every search calls this).
+  /// Calls f(j, k, dx) for the pairs of row i only (each pair once: for per-pair values).
+  template <class F>
+  void for_each_row_pair(std::size_t i, F&& f) const {
+    if (periodic_)
+      rows<true>(i, f);
+    else
+      rows<false>(i, f);
+  }
+  /// Record the positions and box the pairs are for (every search calls this). The list reads
+  /// the positions through this pointer: they must stay alive and unchanged until the next
+  /// build (the solver moves particles only between builds).
   void attach(const std::vector<Vec<D>>& positions, const PeriodicBox<D>& b) {
-    x = positions.data();
-    box = b;
+    x_ = positions.data();
+    box_ = b;
     periodic_ = b.any();
   }
   /// Bytes held (for the memory report).
@@ -75,17 +77,32 @@ struct NeighborList {
   }
 
  private:
+  /// x_i - x_j, minimum image on periodic axes (as the search computed it).
+  template <bool Periodic>
+  Vec<D> separation(const Vec<D>& xi, std::uint32_t other) const {
+    const Vec<D> d = xi - x_[other];
+    if constexpr (Periodic) return box_.wrap(d);
+    return d;
+  }
   template <bool Periodic, class F>
   void visit(std::size_t i, F& f) const {
-    const Vec<D> xi = x[i];
+    assert(x_ && "NeighborList read before a search attached its positions");
+    const Vec<D> xi = x_[i];
     auto view = [&](std::uint32_t other, std::uint32_t k) {
-      Vec<D> d = xi - x[other];
-      if constexpr (Periodic) d = box.wrap(d);
+      const Vec<D> d = separation<Periodic>(xi, other);
       return PairView<D>{other, k, d, w[k], d * dw_over_r[k]};
     };
     for (std::uint32_t q = lower_offset[i]; q < lower_offset[i + 1]; ++q) f(view(lower_i[q], lower_pair[q]));
     for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) f(view(j[k], k));
   }
+  template <bool Periodic, class F>
+  void rows(std::size_t i, F& f) const {
+    assert(x_ && "NeighborList read before a search attached its positions");
+    const Vec<D> xi = x_[i];
+    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) f(j[k], k, separation<Periodic>(xi, j[k]));
+  }
+  const Vec<D>* x_ = nullptr;  ///< the positions the list was built for (see attach())
+  PeriodicBox<D> box_;         ///< the box their separations wrap in
   bool periodic_ = false;
 };
 

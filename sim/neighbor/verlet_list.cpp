@@ -9,7 +9,7 @@ bool VerletList<D>::moved_too_far(const std::vector<Vec<D>>& x, double half_skin
   const double limit2 = half_skin * half_skin;
   const auto& box = cells_.box();
   for (std::size_t i = 0; i < x.size(); ++i)
-    if (box.wrap(x[i] - reference_[i]).squaredNorm() > limit2) return true;
+    if (!(box.wrap(x[i] - reference_[i]).squaredNorm() <= limit2)) return true;  // NaN: search again
   return false;
 }
 

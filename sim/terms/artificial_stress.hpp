@@ -12,12 +12,12 @@
 
 namespace sim {
 
-/// The artificial stress tensor of one particle (D x D block, embedded in 3x3). Pure: tested alone.
+/// The artificial stress tensor of one particle: its D x D block, the only part that acts (in 2D
+/// the in-plane principal stresses; sigma_zz does not enter). Pure: tested alone.
 template <int D>
-Mat3 artificial_stress_tensor(const Mat3& stress, double rho, double epsilon) {
-  Mat3 R = Mat3::Zero();
+MatD<D> artificial_stress_tensor(const Mat3& stress, double rho, double epsilon) {
   if constexpr (D == 2) {
-    R.topLeftCorner<2, 2>() = spectral_function_2x2(stress.topLeftCorner<2, 2>(), [epsilon, rho](double l) {
+    return spectral_function_2x2(stress.topLeftCorner<2, 2>(), [epsilon, rho](double l) {
       return l > 0 ? -epsilon * l / (rho * rho) : 0.0;
     });
   } else {
@@ -25,9 +25,8 @@ Mat3 artificial_stress_tensor(const Mat3& stress, double rho, double epsilon) {
     eig.computeDirect(stress);  // closed form
     Eigen::Vector3d rp = eig.eigenvalues();
     for (int a = 0; a < 3; ++a) rp[a] = rp[a] > 0 ? -epsilon * rp[a] / (rho * rho) : 0.0;
-    R = eig.eigenvectors() * rp.asDiagonal() * eig.eigenvectors().transpose();
+    return eig.eigenvectors() * rp.asDiagonal() * eig.eigenvectors().transpose();
   }
-  return R;
 }
 
 template <int D>
@@ -41,8 +40,7 @@ class ArtificialStress final : public Term<D> {
     const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i)
-      p.R[i] =
-          artificial_stress_tensor<D>(p.stress[i], p.rho[i], cfg_.epsilon).template topLeftCorner<D, D>();
+      p.R[i] = artificial_stress_tensor<D>(p.stress[i], p.rho[i], cfg_.epsilon);
     ++this->sweeps;
   }
   void forces(StepContext<D>& c) override {

@@ -28,11 +28,9 @@ class ArtificialViscosity final : public Term<D> {
     {
 #pragma omp for schedule(static) reduction(max : mu_max)
       for (std::size_t i = 0; i < n; ++i) {
-        for (std::uint32_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-          const std::uint32_t j = nl.j[k];
+        nl.for_each_row_pair(i, [&](std::uint32_t j, std::uint32_t k, const Vec<D>& dx) {
           // Receding pairs (v_ij . x_ij >= 0) get mu = 0, hence Pi_ij = 0 and a zero contribution:
           // no branch, which the approach/recede pattern would mispredict.
-          const Vec<D> dx = nl.separation(i, j);
           const double r = std::sqrt(dx.squaredNorm());  // as the search computed r (r * r != |dx|^2)
           const double vr = std::min((p.v[i] - p.v[j]).dot(dx), 0.0);
           const double mu = h * vr / (r * r + eta2h2);
@@ -40,7 +38,7 @@ class ArtificialViscosity final : public Term<D> {
           const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
           pi_[k] = (-cfg_.alpha * c_ij * mu + cfg_.beta * mu * mu) / rho_ij;
           mu_max = std::max(mu_max, -mu);
-        }
+        });
       }
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {

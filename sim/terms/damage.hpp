@@ -108,6 +108,8 @@ class Damage final : public Term<D> {
   }
 
   void record(io::TimeSeriesRow& row) const override { row.emplace_back("mean_damage", mean_damage_); }
+  void keep_last_good() override { last_good_mean_damage_ = mean_damage_; }
+  void restore_last_good() override { mean_damage_ = last_good_mean_damage_; }
   void after_step(const StepContext<D>& c, double) override {
     double vd = 0, v = 0;
     for (std::size_t i = 0; i < c.p.size(); ++i) {
@@ -137,7 +139,7 @@ class Damage final : public Term<D> {
   std::vector<DamageMaterial> mats_;
   FlawSet flaws_;
   std::vector<double> initial_;
-  double rate_max_ = 0, mean_damage_ = 0;
+  double rate_max_ = 0, mean_damage_ = 0, last_good_mean_damage_ = 0;
 };
 
 }  // namespace sim

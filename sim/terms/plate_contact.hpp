@@ -79,6 +79,12 @@ class PlateContact final : public Term<D> {
     s.scalars["plate_contact.max_overlap"] = max_overlap_;
     s.scalars["plate_contact.first_contact"] = first_contact_ ? *first_contact_ : -1.0;
   }
+  void keep_last_good() override { last_good_ = {work_, max_overlap_, first_contact_}; }
+  void restore_last_good() override {
+    work_ = last_good_.work;
+    max_overlap_ = last_good_.max_overlap;
+    first_contact_ = last_good_.first_contact;
+  }
   void load_state(const io::RestartState& s) override {
     work_ = s.scalars.at("plate_contact.work");
     max_overlap_ = s.scalars.at("plate_contact.max_overlap");
@@ -127,6 +133,10 @@ class PlateContact final : public Term<D> {
   std::vector<Vec<D>> previous_;  ///< each particle's contact force at the start of the step
   double total_force_ = 0, total_power_ = 0, work_ = 0, max_overlap_ = 0, min_mass_ = 0;
   std::optional<double> first_contact_;
+  struct {
+    double work = 0, max_overlap = 0;
+    std::optional<double> first_contact;
+  } last_good_;  ///< keep_last_good()
 };
 
 }  // namespace sim

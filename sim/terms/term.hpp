@@ -80,6 +80,10 @@ class Term {
   /// plate's accumulated work), for the restart file; keys are prefixed with the term's name.
   virtual void save_state(io::RestartState&) const {}
   virtual void load_state(const io::RestartState&) {}
+  /// Keep, and put back, that same state with the solver's last-good copy (called before every
+  /// step and on a rollback), so that a rollback undoes the failed step entirely.
+  virtual void keep_last_good() {}
+  virtual void restore_last_good() {}
   /// Integrate this term's own state variables (e.g. stress, damage) over dt with their rates.
   virtual void update(Particles<D>&, double /*dt*/) {}
 

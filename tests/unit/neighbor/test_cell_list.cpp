@@ -84,11 +84,25 @@ void expect_full_view(const std::vector<sim::Vec<D>>& x, const sim::Kernel<D>& k
       double w, dw_over_r;
       k.w_and_dw_over_r(std::sqrt(d.squaredNorm()), w, dw_over_r);
       EXPECT_EQ(q.dx, d);
-      EXPECT_EQ(nl.separation(i, q.j), d);
       EXPECT_EQ(q.w, w);
       EXPECT_EQ(q.grad_w, sim::Vec<D>(d * dw_over_r));
     }
     EXPECT_EQ(at, got.size()) << "particle " << i << " has extra neighbours";
+    // The row alone (for per-pair values): the neighbours j > i, in order, with the same k and dx.
+    std::vector<sim::PairView<D>> row;
+    nl.for_each_row_pair(i, [&](std::uint32_t j, std::uint32_t k, const sim::Vec<D>& d) {
+      row.push_back({j, k, d, 0.0, sim::Vec<D>::Zero()});
+    });
+    std::size_t r = 0;
+    for (const auto& q : got) {
+      if (q.j < i) continue;
+      ASSERT_LT(r, row.size()) << "particle " << i;
+      EXPECT_EQ(row[r].j, q.j);
+      EXPECT_EQ(row[r].k, q.k);
+      EXPECT_EQ(row[r].dx, q.dx);
+      ++r;
+    }
+    EXPECT_EQ(r, row.size()) << "particle " << i;
     EXPECT_EQ(nl.neighbors(i), got.size());
     seen_pairs += got.size();
   }

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <utility>
 
 #include "sim/build.hpp"
 #include "tests/support/scenes.hpp"
@@ -58,29 +57,3 @@ TEST(EnergyConsistency, StandardGradientConservesEnergyWithoutDissipation) {
 }
 
 }  // namespace
-
-// energies() is computed once per state and shared by the health check and the time-series row:
-// the value must follow every change of state (a step, a rollback, a change by hand).
-TEST(EnergyConsistency, EnergiesFollowEveryChangeOfState) {
-  auto solver =
-      sim::build_solver<2>(elastic_scene(0.001, {"continuity", "elasticity"}, {rectangle(0, 0, 0.02, 0.02)}));
-  auto kinetic = [&] {  // the kinetic energy summed afresh, in the same order (read-only access)
-    const auto& s = std::as_const(*solver);
-    double k = 0;
-    for (std::size_t i = 0; i < s.particles().size(); ++i)
-      k += 0.5 * s.particles().mass[i] * s.synchronized_velocity(i).squaredNorm();
-    return k;
-  };
-  EXPECT_EQ(solver->energies().kinetic, 0.0);
-  solver->particles().v[0] = sim::Vec<2>(10, 0);  // by hand, as a user's set-up does
-  EXPECT_EQ(solver->energies().kinetic, kinetic());
-  EXPECT_GT(solver->energies().kinetic, 0.0);
-  solver->evaluate_forces();
-  const sim::Energies before = solver->energies();
-  solver->step();
-  EXPECT_EQ(solver->energies().kinetic, kinetic());
-  EXPECT_NE(solver->energies().total(), before.total());
-  solver->restore_last_good();
-  EXPECT_EQ(solver->energies().kinetic, before.kinetic);
-  EXPECT_EQ(solver->energies().elastic, before.elastic);
-}

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "analysis/io/read_particles.hpp"
 #include "sim/build.hpp"
@@ -135,16 +136,16 @@ TEST(Health, RestoreLastGoodPutsBackTheStateBeforeTheFailedStep) {
   for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(solver->particles().x[i], before.x[i]);
 }
 
-// The last-good copy holds only the state proper (for_each_state_field); the rest is recomputed on
-// restore. Rolling back a step of the paper disc, damage growing, must give every evolving field
-// back bit for bit but the rates of the step taken from it (drho, dS), which the next step
-// recomputes before reading them.
+// The last-good copy holds only the state proper; the rest is recomputed on restore. Rolling back
+// a step of the paper disc, damage growing, must give every field back bit for bit but the rates
+// of the step taken from it (drho, dS, which the next step recomputes before reading them), and
+// the run must go on exactly as one that never rolled back.
 TEST(Health, RestoreLastGoodRecomputesEveryDerivedFieldBitForBit) {
   const auto scene =
       sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml", {"output.dir=\"/tmp\""});
-  auto solver = sim::build_solver<2>(scene);
-  for (int k = 0; k < 300; ++k) solver->step();
-  const sim::Particles<2> before = solver->particles();
+  auto solver = sim::build_solver<2>(scene), straight = sim::build_solver<2>(scene);
+  for (int k = 0; k < 300; ++k) solver->step(), straight->step();
+  const sim::Particles<2> before = std::as_const(*solver).particles();
   const double t_before = solver->time();
   const auto steps_before = solver->steps();
   solver->step();
@@ -154,21 +155,65 @@ TEST(Health, RestoreLastGoodRecomputesEveryDerivedFieldBitForBit) {
   double max_damage = 0;
   for (double d : before.damage) max_damage = std::max(max_damage, d);
   EXPECT_GT(max_damage, 0.0);  // the rollback covered damage growth, not just free flight
-  const auto& after = solver->particles();
   int compared = 0;
-  auto same = [&](const char* name, auto field) {
-    ASSERT_EQ((after.*field).size(), (before.*field).size()) << name;
-    ASSERT_FALSE((after.*field).empty()) << name;
-    for (std::size_t i = 0; i < (before.*field).size(); ++i)
-      ASSERT_TRUE((after.*field)[i] == (before.*field)[i]) << name << " of particle " << i;
+  auto same = [&](const sim::Particles<2>& a, const sim::Particles<2>& b, const char* name, auto field) {
+    ASSERT_EQ((a.*field).size(), (b.*field).size()) << name;
+    ASSERT_FALSE((a.*field).empty()) << name;
+    for (std::size_t i = 0; i < (b.*field).size(); ++i)
+      ASSERT_TRUE((a.*field)[i] == (b.*field)[i]) << name << " of particle " << i;
     ++compared;
   };
   using P = sim::Particles<2>;
-  sim::for_each_state_field<2>(same);                                                      // copied
-  same("a", &P::a), same("pressure", &P::pressure), same("sound_speed", &P::sound_speed);  // recomputed
-  same("stress", &P::stress), same("R", &P::R), same("gradient_correction", &P::gradient_correction);
-  same("damage_root_rate", &P::damage_root_rate), same("effective_strain", &P::effective_strain);
+  auto every_field = [&](const P& a, const P& b) {
+    same(a, b, "x", &P::x), same(a, b, "v", &P::v), same(a, b, "rho", &P::rho), same(a, b, "S", &P::S);
+    same(a, b, "damage", &P::damage), same(a, b, "damage_root", &P::damage_root);
+    same(a, b, "a", &P::a), same(a, b, "pressure", &P::pressure), same(a, b, "sound_speed", &P::sound_speed);
+    same(a, b, "stress", &P::stress), same(a, b, "R", &P::R);
+    same(a, b, "gradient_correction", &P::gradient_correction);
+    same(a, b, "damage_root_rate", &P::damage_root_rate),
+        same(a, b, "effective_strain", &P::effective_strain);
+  };
+  every_field(std::as_const(*solver).particles(), before);
   EXPECT_EQ(compared, 14);
+  // Then on, as if the step had never been taken: all fields, rates included, and the diagnostics.
+  const sim::StepInfo info = solver->step(), straight_info = straight->step();
+  every_field(std::as_const(*solver).particles(), std::as_const(*straight).particles());
+  same(std::as_const(*solver).particles(), std::as_const(*straight).particles(), "drho", &P::drho);
+  same(std::as_const(*solver).particles(), std::as_const(*straight).particles(), "dS", &P::dS);
+  EXPECT_EQ(solver->diagnostics(info), straight->diagnostics(straight_info));
+}
+
+// energies() is computed once per state and shared by the health check and the time-series row:
+// the value a caller gets must be the state's, after a step, a rollback and a change by hand.
+TEST(Health, EnergiesFollowEveryChangeOfState) {
+  auto body = rectangle(0, 0, 0.02, 0.02);
+  body.velocity = {10, 0, 0};  // E_0 > 0: the health check computes energies() after every step
+  auto solver = sim::build_solver<2>(elastic_scene(0.001, {"continuity", "elasticity"}, {body}));
+  for (std::size_t i = 0; i < solver->particles().size(); ++i) {  // plus a stretch: strain energy grows
+    const auto x = solver->particles().x[i];
+    solver->particles().v[i] += sim::Vec<2>(100 * x.x(), -100 * x.y());
+  }
+  solver->evaluate_forces();
+  auto fresh = [&] {  // computed anew: the non-const accessor drops the cache
+    solver->particles();
+    return solver->energies();
+  };
+  auto expect_current = [&](const char* when) {
+    const sim::Energies cached = solver->energies(), now = fresh();
+    EXPECT_EQ(cached.kinetic, now.kinetic) << when;
+    EXPECT_EQ(cached.elastic, now.elastic) << when;
+  };
+  const sim::Energies start = solver->energies();
+  solver->step();
+  expect_current("after a step");
+  EXPECT_NE(solver->energies().elastic, start.elastic);
+  solver->restore_last_good();
+  expect_current("after a rollback");
+  EXPECT_EQ(solver->energies().elastic, start.elastic);
+  EXPECT_EQ(solver->energies().kinetic, start.kinetic);
+  for (auto& v : solver->particles().v) v *= 2.0;  // by hand, as a user's set-up does
+  EXPECT_GT(solver->energies().kinetic, start.kinetic);
+  expect_current("after a change by hand");
 }
 
 TEST(Health, StoppedRunWritesTheLastGoodFrameAndNoNaN) {

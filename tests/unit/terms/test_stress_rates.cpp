@@ -62,12 +62,11 @@ TEST(ArtificialStress, OnlyTensilePrincipalValuesAct) {
   sig(1, 1) = -2;
   sig(2, 2) = 7;  // sigma_zz must not enter the in-plane artificial stress
   const Mat3 rotated = Q * sig * Q.transpose();
-  const Mat3 R = sim::artificial_stress_tensor<2>(rotated, rho, eps);
+  const sim::MatD<2> R = sim::artificial_stress_tensor<2>(rotated, rho, eps);
   Mat3 expected_local = Mat3::Zero();
   expected_local(0, 0) = -eps * 4 / (rho * rho);
-  Mat3 expected = Q * expected_local * Q.transpose();
-  expected(2, 2) = 0;
-  EXPECT_LT((R - expected).norm(), 1e-12);
+  const Mat3 expected = Q * expected_local * Q.transpose();
+  EXPECT_LT((R - expected.topLeftCorner<2, 2>()).norm(), 1e-12);
   // Pure compression: no artificial stress.
   EXPECT_LT(sim::artificial_stress_tensor<2>(-Mat3::Identity(), rho, eps).norm(), 1e-15);
 }
