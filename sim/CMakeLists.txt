@@ -6,16 +6,18 @@ target_link_libraries(sphfrac_sim PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog O
                       PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 nlohmann_json::nlohmann_json PkgConfig::PLPLOT)
 target_compile_definitions(sphfrac_sim PUBLIC SPDLOG_FMT_EXTERNAL)
 
-# The commit goes into every output file so results can be traced.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE SPHFRAC_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SPHFRAC_GIT_COMMIT)
-  set(SPHFRAC_GIT_COMMIT "unknown")
-endif()
-# A native build rounds differently (FMA): its files and restart data must say so, so that a
-# resume never mixes the two builds.
+# The commit goes into every output file so results can be traced (sim/build_id.cmake, at every
+# build). A native build rounds differently (FMA): its files and restart data say so ("+native"),
+# so that a resume never mixes the two builds.
+set(SPHFRAC_BUILD_ID_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/build_id.hpp)
+set(SPHFRAC_BUILD_SUFFIX "")
 if(SPHFRAC_NATIVE)
-  string(APPEND SPHFRAC_GIT_COMMIT "+native")
+  set(SPHFRAC_BUILD_SUFFIX "+native")
 endif()
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/run.cpp PROPERTIES COMPILE_DEFINITIONS
-                            SPHFRAC_GIT_COMMIT="${SPHFRAC_GIT_COMMIT}")
+add_custom_target(sphfrac_build_id
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${SPHFRAC_BUILD_ID_HEADER}
+                          -DSUFFIX=${SPHFRAC_BUILD_SUFFIX} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_id.cmake
+                  BYPRODUCTS ${SPHFRAC_BUILD_ID_HEADER}
+                  COMMENT "sphfrac build id")
+add_dependencies(sphfrac_sim sphfrac_build_id)
+target_include_directories(sphfrac_sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -11,15 +11,12 @@
 #include <stdexcept>
 
 #include "sim/build.hpp"
+#include "sim/build_id.hpp"  // generated at build time (sim/build_id.cmake): SPHFRAC_GIT_COMMIT
 #include "sim/io/frame_builder.hpp"
 #include "sim/io/restart_file.hpp"
 #include "sim/io/run_writer.hpp"
 #include "sim/scene/scene_toml.hpp"
 #include "sim/terms/plate_contact.hpp"
-
-#ifndef SPHFRAC_GIT_COMMIT
-#define SPHFRAC_GIT_COMMIT "unknown"
-#endif
 
 namespace sim {
 
