@@ -5,15 +5,21 @@
 namespace sim::io {
 namespace {
 
-template <int D>
-FrameField vector_field(const std::string& name, const std::vector<Vec<D>>& v) {
+/// A 3-component field (z = 0 in 2D) of value(i) for every particle.
+template <int D, class Value>
+FrameField vector_field(const std::string& name, std::size_t n, Value&& value) {
   FrameField f{name, 3, {}};
-  f.data.reserve(v.size() * 3);
-  for (const auto& x : v) {
-    const Vec3 y = to3<D>(x);
+  f.data.reserve(n * 3);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 y = to3<D>(value(i));
     f.data.insert(f.data.end(), {y.x(), y.y(), y.z()});
   }
   return f;
+}
+
+template <int D>
+FrameField vector_field(const std::string& name, const std::vector<Vec<D>>& v) {
+  return vector_field<D>(name, v.size(), [&](std::size_t i) { return v[i]; });
 }
 
 template <class T>
@@ -43,17 +49,16 @@ Frame make_frame(const Solver<D>& solver, const std::vector<std::string>& fields
   fr.fields.push_back(vector_field<D>("position", p.x));
   fr.fields.push_back(scalar_field("mass", p.mass));
   auto want = [&](const char* f) { return std::find(fields.begin(), fields.end(), f) != fields.end(); };
-  if (want("velocity")) {  // at the frame's time, not the integrator's half step
-    std::vector<Vec<D>> v(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) v[i] = solver.synchronized_velocity(i);
-    fr.fields.push_back(vector_field<D>("velocity", v));
-  }
+  if (want("velocity"))  // at the frame's time, not the integrator's half step
+    fr.fields.push_back(vector_field<D>("velocity", p.size(),
+                                        [&](std::size_t i) { return solver.synchronized_velocity(i); }));
   if (want("acceleration")) fr.fields.push_back(vector_field<D>("acceleration", p.a));
   if (want("density")) fr.fields.push_back(scalar_field("density", p.rho));
   if (want("pressure")) fr.fields.push_back(scalar_field("pressure", p.pressure));
   if (want("stress")) fr.fields.push_back(tensor_field("stress", p.stress));
   if (want("von_mises")) {
     FrameField f{"von_mises", 1, {}};
+    f.data.reserve(p.stress.size());
     for (const auto& s : p.stress) f.data.push_back(von_mises(s));
     fr.fields.push_back(std::move(f));
   }
