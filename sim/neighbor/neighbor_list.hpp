@@ -10,6 +10,7 @@
 // particle (no race, no reduction).
 #include <cassert>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "sim/core/types.hpp"
@@ -47,18 +48,12 @@ struct NeighborList {
   /// Calls f(PairView) for every neighbour of i, in ascending j.
   template <class F>
   void for_each_neighbor(std::size_t i, F&& f) const {
-    if (periodic_)
-      visit<true>(i, f);
-    else
-      visit<false>(i, f);
+    on_box([&](auto periodic) { visit<decltype(periodic)::value>(i, f); });
   }
   /// Calls f(j, k, dx) for the pairs of row i only (each pair once: for per-pair values).
   template <class F>
   void for_each_row_pair(std::size_t i, F&& f) const {
-    if (periodic_)
-      rows<true>(i, f);
-    else
-      rows<false>(i, f);
+    on_box([&](auto periodic) { rows<decltype(periodic)::value>(i, f); });
   }
   /// Record the positions and box the pairs are for (every search calls this). The list reads
   /// the positions through this pointer: they must stay alive and unchanged until the next
@@ -77,6 +72,15 @@ struct NeighborList {
   }
 
  private:
+  /// Runs body(std::true_type) on a periodic box, body(std::false_type) otherwise: the test is made
+  /// once per particle, not per pair (a per-pair branch made the sweeps 20 % slower).
+  template <class Body>
+  void on_box(Body&& body) const {
+    if (periodic_)
+      body(std::true_type{});
+    else
+      body(std::false_type{});
+  }
   /// x_i - x_j, minimum image on periodic axes (as the search computed it).
   template <bool Periodic>
   Vec<D> separation(const Vec<D>& xi, std::uint32_t other) const {
