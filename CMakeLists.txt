@@ -12,7 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SPHFRAC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 # Off by default: the portable x86-64 build gives the same bits on every machine. On with
 # -DSPHFRAC_NATIVE=ON the compiler may use the building CPU's vector units and fused multiply-add
-# (13 % less CPU time on the paper disc here, docs/performance-notes.md); the results then round
+# (13 % less CPU time on the paper disc here, none at 20,000 particles: docs/performance-notes.md); the results then round
 # differently (not bit-identical to the default build, nor between CPUs) and the binary runs only
 # on CPUs like the one that built it.
 option(SPHFRAC_NATIVE "Compile for the building CPU (-march=native)" OFF)
