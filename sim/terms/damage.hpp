@@ -86,6 +86,15 @@ class Damage final : public Term<D> {
       rate_max = std::max(rate_max, rate);
     }
     rate_max_ = rate_max;
+    // Volume-weighted mean damage of this state, for the time series (a serial sum: the same
+    // answer on any thread count). Derived here, so a rollback or a restart needs nothing kept.
+    double vd = 0, v = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double vol = p.mass[i] / p.rho[i];
+      vd += vol * p.damage[i];
+      v += vol;
+    }
+    mean_damage_ = v > 0 ? vd / v : 0;
     ++this->sweeps;
   }
 
@@ -108,17 +117,6 @@ class Damage final : public Term<D> {
   }
 
   void record(io::TimeSeriesRow& row) const override { row.emplace_back("mean_damage", mean_damage_); }
-  void keep_last_good() override { last_good_mean_damage_ = mean_damage_; }
-  void restore_last_good() override { mean_damage_ = last_good_mean_damage_; }
-  void after_step(const StepContext<D>& c, double) override {
-    double vd = 0, v = 0;
-    for (std::size_t i = 0; i < c.p.size(); ++i) {
-      const double vol = c.p.mass[i] / c.p.rho[i];
-      vd += vol * c.p.damage[i];
-      v += vol;
-    }
-    mean_damage_ = v > 0 ? vd / v : 0;
-  }
 
  private:
   int active_flaws(const Particles<D>& p, std::size_t i, double eps) const {
@@ -139,7 +137,7 @@ class Damage final : public Term<D> {
   std::vector<DamageMaterial> mats_;
   FlawSet flaws_;
   std::vector<double> initial_;
-  double rate_max_ = 0, mean_damage_ = 0, last_good_mean_damage_ = 0;
+  double rate_max_ = 0, mean_damage_ = 0;
 };
 
 }  // namespace sim

@@ -66,30 +66,26 @@ class PlateContact final : public Term<D> {
     for (std::size_t i = 0; i < n; ++i) {
       total_force_ += force_[i];
       total_power_ += power_[i];
-      if (force_[i] > 0) max_overlap_ = std::max(max_overlap_, force_[i] / k_);
+      if (force_[i] > 0) totals_.max_overlap = std::max(totals_.max_overlap, force_[i] / k_);
     }
-    if (total_force_ > 0 && !first_contact_) first_contact_ = c.time;
+    if (total_force_ > 0 && !totals_.first_contact) totals_.first_contact = c.time;
     min_mass_ = *std::min_element(p.mass.begin(), p.mass.end());
     ++this->sweeps;
   }
-  void after_step(const StepContext<D>&, double dt) override { work_ += total_power_ * dt; }
+  void after_step(const StepContext<D>&, double dt) override { totals_.work += total_power_ * dt; }
   // previous_ needs no saving: finish() sets it from the positions alone.
   void save_state(io::RestartState& s) const override {
-    s.scalars["plate_contact.work"] = work_;
-    s.scalars["plate_contact.max_overlap"] = max_overlap_;
-    s.scalars["plate_contact.first_contact"] = first_contact_ ? *first_contact_ : -1.0;
+    s.scalars["plate_contact.work"] = totals_.work;
+    s.scalars["plate_contact.max_overlap"] = totals_.max_overlap;
+    s.scalars["plate_contact.first_contact"] = totals_.first_contact ? *totals_.first_contact : -1.0;
   }
-  void keep_last_good() override { last_good_ = {work_, max_overlap_, first_contact_}; }
-  void restore_last_good() override {
-    work_ = last_good_.work;
-    max_overlap_ = last_good_.max_overlap;
-    first_contact_ = last_good_.first_contact;
-  }
+  void keep_last_good() override { last_good_ = totals_; }
+  void restore_last_good() override { totals_ = last_good_; }
   void load_state(const io::RestartState& s) override {
-    work_ = s.scalars.at("plate_contact.work");
-    max_overlap_ = s.scalars.at("plate_contact.max_overlap");
+    totals_.work = s.scalars.at("plate_contact.work");
+    totals_.max_overlap = s.scalars.at("plate_contact.max_overlap");
     const double t = s.scalars.at("plate_contact.first_contact");
-    first_contact_ = t >= 0 ? std::optional<double>(t) : std::nullopt;
+    totals_.first_contact = t >= 0 ? std::optional<double>(t) : std::nullopt;
   }
   /// Resolve the contact spring: omega dt <= 0.6 (well inside leapfrog's stability bound of 2).
   TimeStepLimit time_step(const StepContext<D>&) const override {
@@ -97,10 +93,10 @@ class PlateContact final : public Term<D> {
   }
   void record(io::TimeSeriesRow& row) const override {
     row.emplace_back("contact_force", total_force_);
-    row.emplace_back("contact_work", work_);
-    row.emplace_back("max_penetration", max_overlap_);
+    row.emplace_back("contact_work", totals_.work);
+    row.emplace_back("max_penetration", totals_.max_overlap);
   }
-  double external_work() const override { return work_; }
+  double external_work() const override { return totals_.work; }
   /// Penetration check: a particle deeper than `penetration` dx into the plate went through the
   /// penalty spring, i.e. the spring is too soft for the approach speed.
   std::optional<HealthIssue> health(const StepContext<D>& c, const HealthConfig& h) const override {
@@ -120,10 +116,10 @@ class PlateContact final : public Term<D> {
             "plate.stiffness_factor (the contact time step shrinks as 1/sqrt of it)",
             vn)};
   }
-  std::optional<double> first_contact() const { return first_contact_; }
-  double max_overlap() const { return max_overlap_; }
+  std::optional<double> first_contact() const { return totals_.first_contact; }
+  double max_overlap() const { return totals_.max_overlap; }
   double work() const {
-    return work_;
+    return totals_.work;
   }  ///< work done by the plate on the particles so far (J, per metre in 2D)
 
  private:
@@ -131,12 +127,12 @@ class PlateContact final : public Term<D> {
   double friction_, k_, r0_;
   std::vector<double> force_, power_;
   std::vector<Vec<D>> previous_;  ///< each particle's contact force at the start of the step
-  double total_force_ = 0, total_power_ = 0, work_ = 0, max_overlap_ = 0, min_mass_ = 0;
-  std::optional<double> first_contact_;
-  struct {
+  double total_force_ = 0, total_power_ = 0, min_mass_ = 0;
+  /// What accumulates over the run (not derivable from the state): restart data and rollback.
+  struct Totals {
     double work = 0, max_overlap = 0;
     std::optional<double> first_contact;
-  } last_good_;  ///< keep_last_good()
+  } totals_, last_good_;
 };
 
 }  // namespace sim
