@@ -29,8 +29,8 @@ struct Particles {
   std::vector<double> sound_speed;  ///< EOS sound speed sqrt(dp/drho)
   std::vector<Mat3> stress;         ///< total stress carried (after damage), used by momentum
 
-  // Optional: deviatoric stress and rate ("elasticity").
-  std::vector<Mat3> S, dS;
+  // Optional: deviatoric stress ("elasticity"; advanced in place by its rate sweep).
+  std::vector<Mat3> S;
   // Optional: kernel-gradient correction B_i, recomputed at every force evaluation ("corrected"
   // velocity gradient). The stress rate and the deviatoric part of the momentum sweep use it.
   std::vector<MatD<D>> gradient_correction;
@@ -68,16 +68,16 @@ struct Particles {
       return vec.capacity() * sizeof(typename std::decay_t<decltype(vec)>::value_type);
     };
     return b(id) + b(body) + b(material) + b(clamped) + b(x) + b(v) + b(a) + b(mass) + b(rho) + b(drho) +
-           b(pressure) + b(sound_speed) + b(stress) + b(S) + b(dS) + b(gradient_correction) + b(R) +
-           b(damage) + b(damage_root) + b(damage_root_rate) + b(strain_threshold) + b(flaw_begin) +
-           b(flaw_strain) + b(effective_strain);
+           b(pressure) + b(sound_speed) + b(stress) + b(S) + b(gradient_correction) + b(R) + b(damage) +
+           b(damage_root) + b(damage_root_rate) + b(strain_threshold) + b(flaw_begin) + b(flaw_strain) +
+           b(effective_strain);
   }
 };
 
 /// The state a step starts from, by name, as a pointer to member: every other field a step changes
 /// is recomputed from it by a force evaluation (acceleration, pressure, sound speed, stress,
 /// artificial stress, effective strain, damage rate) or by the next step's rates before it is read
-/// (drho, dS). The solver's last-good copy and the restart data hold exactly these.
+/// (drho). The solver's last-good copy and the restart data hold exactly these.
 template <int D, class F>
 void for_each_state_field(F&& f) {
   using P = Particles<D>;

@@ -69,10 +69,7 @@ class Elasticity final : public Term<D> {
  public:
   explicit Elasticity(bool corrected = true) : corrected_(corrected) {}
   std::string name() const override { return "elasticity"; }
-  void allocate(Particles<D>& p) override {
-    p.S.assign(p.size(), Mat3::Zero());
-    p.dS.assign(p.size(), Mat3::Zero());
-  }
+  void allocate(Particles<D>& p) override { p.S.assign(p.size(), Mat3::Zero()); }
   void prepare(StepContext<D>& c) override {
     if (!corrected_) return;
     auto& p = c.p;
@@ -82,6 +79,8 @@ class Elasticity final : public Term<D> {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) p.gradient_correction[i] = gradient_correction(p, nl, i);
   }
+  /// The rate and, in the same sweep, S += dt dS/dt: no sweep of this phase reads another
+  /// particle's S, so S_i is advanced in place and the rate is never stored.
   void rates(StepContext<D>& c) override {
     auto& p = c.p;
     const auto& nl = c.pairs;
@@ -96,14 +95,9 @@ class Elasticity final : public Term<D> {
       if (corrected_) grad = grad * p.gradient_correction[i];
       Mat3 L = Mat3::Zero();
       L.template topLeftCorner<D, D>() = grad;
-      p.dS[i] = jaumann_stress_rate(p.S[i], L, c.materials[p.material[i]].shear);
+      p.S[i] += c.dt * jaumann_stress_rate(p.S[i], L, c.materials[p.material[i]].shear);
     }
     ++this->sweeps;
-  }
-  void update(Particles<D>& p, double dt) override {
-    const std::size_t n = p.size();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-    for (std::size_t i = 0; i < n; ++i) p.S[i] += dt * p.dS[i];
   }
 
  private:

@@ -3,8 +3,10 @@
 // (velocities at half steps, as the central-difference scheme of explicit solid codes): a step from
 // t_n runs, in order,
 //   kick       v_{n+1/2} = v_{n-1/2} + dt a_n
-//   rates()    neighbour sweeps of the strain rates with v_{n+1/2} at x_n (continuity, elasticity)
-//   update()   integrate each term's own state by dt (stress, damage); density and x by the core
+//   rates()    neighbour sweeps of the strain rates with v_{n+1/2} at x_n (continuity, elasticity;
+//              a state only its own particle's rate reads may be advanced by dt in the sweep, as
+//              elasticity does with S, so no rate array is kept for it)
+//   update()   integrate each term's own state by dt (damage); density and x by the core
 //   then at x_{n+1}: neighbour search, EOS, stress = -p I + S (core), and the forces:
 //   prepare()  per-particle state (damage on stress, artificial stress tensor)
 //   forces()   neighbour sweeps adding to the acceleration (momentum is core; viscosity, ...)

@@ -138,7 +138,7 @@ TEST(Health, RestoreLastGoodPutsBackTheStateBeforeTheFailedStep) {
 
 // The last-good copy holds only the state proper; the rest is recomputed on restore. Rolling back
 // a step of the paper disc, damage growing, must give every field back bit for bit but the rates
-// of the step taken from it (drho, dS, which the next step recomputes before reading them), and
+// of the step taken from it (drho, which the next step recomputes before reading them), and
 // the run must go on exactly as one that never rolled back.
 TEST(Health, RestoreLastGoodRecomputesEveryDerivedFieldBitForBit) {
   const auto scene =
@@ -179,7 +179,6 @@ TEST(Health, RestoreLastGoodRecomputesEveryDerivedFieldBitForBit) {
   const sim::StepInfo info = solver->step(), straight_info = straight->step();
   every_field(std::as_const(*solver).particles(), std::as_const(*straight).particles());
   same(std::as_const(*solver).particles(), std::as_const(*straight).particles(), "drho", &P::drho);
-  same(std::as_const(*solver).particles(), std::as_const(*straight).particles(), "dS", &P::dS);
   EXPECT_EQ(solver->diagnostics(info), straight->diagnostics(straight_info));
 }
 

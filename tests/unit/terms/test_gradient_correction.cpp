@@ -22,11 +22,11 @@ double worst_stress_rate_error(const std::string& gradient) {
   A << 3.0, 1.5, 1.5, -3.0;  // 1/s
   auto& p = solver->particles();
   for (std::size_t i = 0; i < p.size(); ++i) p.v[i] = A * p.x[i];
-  solver->step();
+  const double dt = solver->step().dt;  // S starts at zero: after the step S = dt dS/dt
   const double G = 2.67e9;
   double worst = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    worst = std::max(worst, (p.dS[i].topLeftCorner<2, 2>() - 2 * G * A).norm() / (2 * G * A.norm()));
+    worst = std::max(worst, (p.S[i].topLeftCorner<2, 2>() / dt - 2 * G * A).norm() / (2 * G * A.norm()));
   return worst;
 }
 
