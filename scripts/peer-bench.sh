@@ -207,8 +207,8 @@ above), and that affects both codes (their runs alternate, each repetition runs 
 
 ## Time to solution
 
-| particles (sphfrac / LAMMPS) | cores | physical time | runs | sphfrac wall | sphfrac steps | sphfrac particle-steps/s | LAMMPS wall | LAMMPS steps | LAMMPS particle-steps/s | LAMMPS loop only | time ratio sphfrac / LAMMPS |
-|---|---|---|---|---|---|---|---|---|---|---|---|
+| particles (sphfrac / LAMMPS) | cores | physical time | runs | sphfrac wall | sphfrac steps | sphfrac particle-steps/s | LAMMPS wall | LAMMPS steps | LAMMPS particle-steps/s | LAMMPS loop only | time ratio sphfrac / LAMMPS | = steps ratio | x cost ratio per particle-step |
+|---|---|---|---|---|---|---|---|---|---|---|---|---|---|
 EOF
   for n in $SIZES; do
     for cores in $CORES; do
@@ -224,15 +224,21 @@ EOF
         END {
           if (!ks || !kl) exit
           s = median(sw, ks); st = median(ss, ks); l = median(lw, kl); lst = median(ls, kl); lo = median(ll, kl)
-          printf "| %d / %d | %d | %g ms | %d | %s | %d | %s | %s | %d | %s | %s | **%.2f** |\n", sp, lp, c, end * 1e3, ks,
-            secs(s), st, big(sp * st / s), secs(l), lst, big(lp * lst / l), secs(lo), s / l
+          printf "| %d / %d | %d | %g ms | %d | %s | %d | %s | %s | %d | %s | %s | **%.2f** | %.2f | %.2f |\n", sp, lp, c,
+            end * 1e3, ks, secs(s), st, big(sp * st / s), secs(l), lst, big(lp * lst / l), secs(lo), s / l, st / lst,
+            (s / (sp * st)) / (l / (lp * lst))
         }' "$RESULTS"
     done
   done
   cat << EOF
 
 "LAMMPS loop only" is LAMMPS's own "Loop time" (the steps, without start-up and output); the
-ratio uses the whole-process wall time of both. Every run: \`$(basename "$OUT")/times.tsv\` (code, N,
+ratio uses the whole-process wall time of both. The last two columns split the time ratio into
+its two factors (their product is the time ratio, up to the particle counts' ratio): how many more
+steps sphfrac takes for the same physical time (its adaptive step: CFL 0.3 of the elastic and
+Monaghan's viscous limits, and the damage limit, against LAMMPS's fixed 0.8 of the Silling-Askari
+bound), and how much more a particle-step costs it (a tensor stress, its rate, B_i, viscosity and
+artificial stress per pair, against one central bond force). Every run: \`$(basename "$OUT")/times.tsv\` (code, N,
 cores, end, repetition, wall s, steps, particles[, LAMMPS loop s]); logs beside it.
 
 ## Fragments of the final particles: the analysis stage on particles no one here produced
