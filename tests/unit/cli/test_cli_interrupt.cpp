@@ -111,7 +111,9 @@ TEST(CliInterrupt, KillDuringFrameWritesLeavesAReadableFile) {
   std::uniform_int_distribution<int> ms(100, 700);
   int killed = 0;
   for (int trial = 0; trial < 8; ++trial) {
-    const pid_t pid = start_small_disc_run(dir, {"--set", "time.end=2e-4", "--set", "output.every=2e-6"});
+    // 1 ms of physical time runs for well over a second (0.2 ms took 0.33 s on 2026-12-17, so
+    // kills at up to 0.7 s had begun to land after the end): every kill falls mid-run.
+    const pid_t pid = start_small_disc_run(dir, {"--set", "time.end=1e-3", "--set", "output.every=2e-6"});
     ASSERT_GE(pid, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms(rng)));
     ::kill(pid, SIGKILL);
