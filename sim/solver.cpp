@@ -8,6 +8,13 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "sim/terms/artificial_stress.hpp"
+#include "sim/terms/artificial_viscosity.hpp"
+#include "sim/terms/continuity.hpp"
+#include "sim/terms/elasticity.hpp"
+#include "sim/terms/momentum.hpp"
+#include "sim/terms/pair_pass.hpp"
+
 namespace sim {
 
 template <int D>
@@ -17,7 +24,14 @@ Solver<D>::Solver(Particles<D> particles, SolverSetup<D> setup, std::vector<std:
       setup_(std::move(setup)),
       terms_(std::move(terms)),
       search_(std::move(search)) {
-  for (auto& t : terms_) t->allocate(p_);
+  for (auto& t : terms_) {
+    t->allocate(p_);
+    // The terms with a share in the passes, found once (the passes are composed of their types).
+    if (auto* c = dynamic_cast<Continuity<D>*>(t.get())) continuity_ = c;
+    if (auto* e = dynamic_cast<Elasticity<D>*>(t.get())) elasticity_ = e;
+    if (auto* v = dynamic_cast<ArtificialViscosity<D>*>(t.get())) viscosity_ = v;
+    if (auto* a = dynamic_cast<ArtificialStress<D>*>(t.get())) artificial_stress_ = a;
+  }
   evaluate_forces();
   // Health references: E_0, and the bounding region (start box grown by escape_margin sizes on
   // every non-periodic axis).
@@ -45,6 +59,12 @@ const Term<D>* Solver<D>::term(const std::string& name) const {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+/// The term's pair function for this pass, or nothing when the scene left the term out.
+template <class T, int D>
+auto pair_of(T* term, StepContext<D>& ctx) -> std::optional<decltype(term->pair(ctx))> {
+  if (!term) return std::nullopt;
+  return term->pair(ctx);
+}
 double seconds_since(Clock::time_point& t0) {
   const auto t1 = Clock::now();
   const double s = std::chrono::duration<double>(t1 - t0).count();
@@ -79,43 +99,17 @@ void Solver<D>::evaluate_forces() {
     terms_[q]->prepare(ctx);
     term_seconds_[q] += seconds_since(t0);
   }
-  // Core: momentum with the total stress (Gray et al. 2001 eq. 2.7),
-  //   dv_i/dt = sum_j m_j (sigma_i / rho_i^2 + sigma_j / rho_j^2) . grad_i W_ij,
-  // where the scene uses the kernel-gradient correction B (terms/elasticity.hpp) split as
-  //   sigma_i / rho_i^2  ->  S_i B_i^T / rho_i^2 - p_i / rho_i^2 I      (sigma = -p I + S)
-  // The deviator pairs with the stress rate, which uses the corrected gradient; the mean stress
-  // pairs with the continuity equation, which does not. Each part is the adjoint of the rate that
-  // changes its energy, so the pair is energy-consistent; and the pressure, which dominates under
-  // strong compression and release, keeps the plain form that stays robust there (with B on the
-  // pressure, 3-5 km/s impacts drove a released particle's density through zero).
-  // The per-particle factor is formed once, not once per pair.
   const bool corrected = !p_.gradient_correction.empty();
   scaled_stress_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double rho2 = p_.rho[i] * p_.rho[i];
-    const MatD<D> s = p_.stress[i].template topLeftCorner<D, D>() / rho2;
-    if (!corrected) {
-      scaled_stress_[i] = s;
-      continue;
-    }
-    const double mean = p_.stress[i].trace() / 3.0 / rho2;  // -p / rho^2 of the carried stress
-    const MatD<D> dev = s - mean * MatD<D>::Identity();
-    scaled_stress_[i] = dev * p_.gradient_correction[i].transpose() + mean * MatD<D>::Identity();
-  }
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-  for (std::size_t i = 0; i < n; ++i) {
-    const MatD<D>& si = scaled_stress_[i];
-    Vec<D> acc = Vec<D>::Zero();
-    pairs_.for_each_neighbor(
-        i, [&](const PairView<D>& q) { acc += p_.mass[q.j] * ((si + scaled_stress_[q.j]) * q.grad_w); });
-    p_.a[i] = acc;
-  }
-  core_seconds_ += seconds_since(t0);
-  for (std::size_t q = 0; q < terms_.size(); ++q) {
-    terms_[q]->forces(ctx);
-    term_seconds_[q] += seconds_since(t0);
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    scaled_stress_[i] =
+        scaled_stress<D>(p_.stress[i], p_.rho[i], corrected ? &p_.gradient_correction[i] : nullptr);
+  // The forces pass: momentum, then the force terms the scene chose, in one neighbour walk.
+  const MomentumPair<D> momentum{&p_, &scaled_stress_};
+  compose([&](auto&... pair) { gather<D>(pairs_, n, pair...); }, std::tuple<MomentumPair<D>>(momentum),
+          pair_of(viscosity_, ctx), pair_of(artificial_stress_, ctx));
+  forces_pass_seconds_ += seconds_since(t0);
   for (std::size_t q = 0; q < terms_.size(); ++q) {
     terms_[q]->finish(ctx);
     term_seconds_[q] += seconds_since(t0);
@@ -205,10 +199,10 @@ StepInfo Solver<D>::advance() {
   // Strain rates with v_{n+1/2} on the pairs at x_n, then integrate density, stress, damage, x.
   StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, dt};
   integrate_seconds_ += seconds_since(t0);
-  for (std::size_t q = 0; q < terms_.size(); ++q) {
-    terms_[q]->rates(ctx);
-    term_seconds_[q] += seconds_since(t0);
-  }
+  // The rates pass: the strain rates the scene chose, in one neighbour walk.
+  compose([&](auto&... pair) { gather<D>(pairs_, n, pair...); }, std::tuple<>(), pair_of(continuity_, ctx),
+          pair_of(elasticity_, ctx));
+  rates_pass_seconds_ += seconds_since(t0);
   for (std::size_t q = 0; q < terms_.size(); ++q) {
     terms_[q]->update(p_, dt);
     term_seconds_[q] += seconds_since(t0);
@@ -489,7 +483,9 @@ void Solver<D>::check_health() const {
 template <int D>
 std::vector<std::pair<std::string, double>> Solver<D>::time_by_part() const {
   std::vector<std::pair<std::string, double>> parts{{"neighbour search", search_seconds_},
-                                                    {"stress and momentum", core_seconds_}};
+                                                    {"equation of state and stress", core_seconds_},
+                                                    {"forces pass", forces_pass_seconds_},
+                                                    {"rates pass", rates_pass_seconds_}};
   for (std::size_t q = 0; q < terms_.size() && q < term_seconds_.size(); ++q)
     parts.emplace_back(terms_[q]->name(), term_seconds_[q]);
   parts.emplace_back("integration", integrate_seconds_);

@@ -16,6 +16,15 @@
 
 namespace sim {
 
+template <int D>
+class Continuity;
+template <int D>
+class Elasticity;
+template <int D>
+class ArtificialViscosity;
+template <int D>
+class ArtificialStress;
+
 /// Fixed, scene-independent solver parameters.
 template <int D>
 struct SolverSetup {
@@ -106,8 +115,8 @@ class Solver {
   /// initial velocity field): writes through a reference held from particles() show in energies()
   /// and the forces only then.
   void evaluate_forces();
-  /// Wall time spent so far in each part of the step, in step order: the neighbour search, the
-  /// core stress and momentum sweep, each term (all its phases), and the integration.
+  /// Wall time spent so far in each part of the step: the neighbour search, the equation of state
+  /// and stress, the forces pass, the rates pass, each term's own phases, and the integration.
   std::vector<std::pair<std::string, double>> time_by_part() const;
   /// After a SolverError from step(): put back the state that last passed the health checks (the
   /// particles, time and step count before the failed step), so that it can be written as a frame.
@@ -139,6 +148,11 @@ class Solver {
   SolverSetup<D> setup_;
   std::vector<std::unique_ptr<Term<D>>> terms_;
   std::unique_ptr<NeighborSearch<D>> search_;
+  // The terms with a share in the two passes (null: not in the scene); they stay owned by terms_.
+  Continuity<D>* continuity_ = nullptr;
+  Elasticity<D>* elasticity_ = nullptr;
+  ArtificialViscosity<D>* viscosity_ = nullptr;
+  ArtificialStress<D>* artificial_stress_ = nullptr;
   ThreadTuner tuner_;
   NeighborList<D> pairs_;
   std::vector<MatD<D>> scaled_stress_;  ///< sigma_i B_i^T / rho_i^2 of the momentum sweep (scratch)
@@ -154,7 +168,8 @@ class Solver {
   std::int64_t steps_ = 0;
   double stop_ = std::numeric_limits<double>::infinity();
   // Wall-clock accounting (a few clock reads per step, nothing per particle).
-  double search_seconds_ = 0, core_seconds_ = 0, integrate_seconds_ = 0;
+  double search_seconds_ = 0, core_seconds_ = 0, forces_pass_seconds_ = 0, rates_pass_seconds_ = 0,
+         integrate_seconds_ = 0;
   std::vector<double> term_seconds_;
   // Health-check references, fixed at construction (bounding region, E_0) and at the first step (dt_0).
   double e0_ = 0, dt0_ = 0;

@@ -43,32 +43,31 @@ class ArtificialStress final : public Term<D> {
       p.R[i] = artificial_stress_tensor<D>(p.stress[i], p.rho[i], cfg_.epsilon);
     ++this->sweeps;
   }
-  void forces(StepContext<D>& c) override {
-    auto& p = c.p;
-    const auto& nl = c.pairs;
-    const double w_dx = c.kernel.w(c.dx);
-    const std::size_t n = p.size();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-    for (std::size_t i = 0; i < n; ++i) {
+  /// The pair function of the forces pass (terms/pair_pass.hpp).
+  struct Pair {
+    Particles<D>* p;
+    double w_dx;  ///< W(dx)
+    double n;     ///< exponent of f_ij
+    struct Sum {
       Vec<D> acc = Vec<D>::Zero();
-      nl.for_each_neighbor(i, [&](const PairView<D>& q) {
-        const double f = power(q.w / w_dx);
-        acc += p.mass[q.j] * f * ((p.R[i] + p.R[q.j]) * q.grad_w);
-      });
-      p.a[i] += acc;
+    };
+    void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
+      const double f = power(q.w / w_dx);
+      sum.acc += p->mass[q.j] * f * ((p->R[i] + p->R[q.j]) * q.grad_w);
     }
-    ++this->sweeps;
-  }
+    void store(std::size_t i, const Sum& sum) const { p->a[i] += sum.acc; }
+    /// f^n; the usual n = 4 without pow().
+    double power(double f) const {
+      if (n == 4.0) {
+        const double f2 = f * f;
+        return f2 * f2;
+      }
+      return std::pow(f, n);
+    }
+  };
+  Pair pair(StepContext<D>& c) const { return {&c.p, c.kernel.w(c.dx), cfg_.n}; }
 
  private:
-  /// f^n; the usual n = 4 without pow().
-  double power(double f) const {
-    if (cfg_.n == 4.0) {
-      const double f2 = f * f;
-      return f2 * f2;
-    }
-    return std::pow(f, cfg_.n);
-  }
   ArtificialStressConfig cfg_;
 };
 

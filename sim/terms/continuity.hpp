@@ -10,18 +10,20 @@ template <int D>
 class Continuity final : public Term<D> {
  public:
   std::string name() const override { return "continuity"; }
-  void rates(StepContext<D>& c) override {
-    auto& p = c.p;
-    const auto& nl = c.pairs;
-    const std::size_t n = p.size();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-    for (std::size_t i = 0; i < n; ++i) {
-      double sum = 0;
-      nl.for_each_neighbor(
-          i, [&](const PairView<D>& q) { sum += p.mass[q.j] * (p.v[i] - p.v[q.j]).dot(q.grad_w); });
-      p.drho[i] = sum;
+  /// The pair function of the rates pass (terms/pair_pass.hpp).
+  struct Pair {
+    Particles<D>* p;
+    struct Sum {
+      double drho = 0;
+    };
+    void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
+      sum.drho += p->mass[q.j] * (p->v[i] - p->v[q.j]).dot(q.grad_w);
     }
+    void store(std::size_t i, const Sum& sum) const { p->drho[i] = sum.drho; }
+  };
+  Pair pair(StepContext<D>& c) {
     ++this->sweeps;
+    return {&c.p};
   }
 };
 

@@ -79,25 +79,31 @@ class Elasticity final : public Term<D> {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) p.gradient_correction[i] = gradient_correction(p, nl, i);
   }
-  /// The rate and, in the same sweep, S += dt dS/dt: no sweep of this phase reads another
-  /// particle's S, so S_i is advanced in place and the rate is never stored.
-  void rates(StepContext<D>& c) override {
-    auto& p = c.p;
-    const auto& nl = c.pairs;
-    const std::size_t n = p.size();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-    for (std::size_t i = 0; i < n; ++i) {
+  /// The pair function of the rates pass (terms/pair_pass.hpp): the velocity gradient and, in its
+  /// store, S += dt dS/dt. No pair function of that pass reads another particle's S, so S_i is
+  /// advanced in place and the rate is never stored.
+  struct Pair {
+    Particles<D>* p;
+    const std::vector<Material>* materials;
+    double dt;
+    bool corrected;
+    struct Sum {
       MatD<D> grad = MatD<D>::Zero();
-      nl.for_each_neighbor(i, [&](const PairView<D>& q) {
-        grad.noalias() += p.mass[q.j] * (p.v[q.j] - p.v[i]) * q.grad_w.transpose();
-      });
-      grad /= p.rho[i];
-      if (corrected_) grad = grad * p.gradient_correction[i];
+    };
+    void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
+      sum.grad.noalias() += p->mass[q.j] * (p->v[q.j] - p->v[i]) * q.grad_w.transpose();
+    }
+    void store(std::size_t i, const Sum& sum) const {
+      MatD<D> grad = sum.grad / p->rho[i];
+      if (corrected) grad = grad * p->gradient_correction[i];
       Mat3 L = Mat3::Zero();
       L.template topLeftCorner<D, D>() = grad;
-      p.S[i] += c.dt * jaumann_stress_rate(p.S[i], L, c.materials[p.material[i]].shear);
+      p->S[i] += dt * jaumann_stress_rate(p->S[i], L, (*materials)[p->material[i]].shear);
     }
+  };
+  Pair pair(StepContext<D>& c) {
     ++this->sweeps;
+    return {&c.p, &c.materials, c.dt, corrected_};
   }
 
  private:

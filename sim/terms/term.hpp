@@ -2,17 +2,20 @@
 // The interface every optional physics term implements. The integrator is a staggered leapfrog
 // (velocities at half steps, as the central-difference scheme of explicit solid codes): a step from
 // t_n runs, in order,
-//   kick       v_{n+1/2} = v_{n-1/2} + dt a_n
-//   rates()    neighbour sweeps of the strain rates with v_{n+1/2} at x_n (continuity, elasticity;
-//              a state only its own particle's rate reads may be advanced by dt in the sweep, as
-//              elasticity does with S, so no rate array is kept for it)
-//   update()   integrate each term's own state by dt (damage); density and x by the core
+//   kick        v_{n+1/2} = v_{n-1/2} + dt a_n
+//   rates pass  one neighbour walk for the strain rates with v_{n+1/2} at x_n (continuity,
+//               elasticity; a state only its own particle's rate reads may be advanced by dt in
+//               the pass, as elasticity does with S, so no rate array is kept for it)
+//   update()    integrate each term's own state by dt (damage); density and x by the core
 //   then at x_{n+1}: neighbour search, EOS, stress = -p I + S (core), and the forces:
-//   prepare()  per-particle state (damage on stress, artificial stress tensor)
-//   forces()   neighbour sweeps adding to the acceleration (momentum is core; viscosity, ...)
-//   finish()   per-particle forces and rates (damage growth, plate contact)
-// One virtual call per sweep, never per particle. A term not in the scene is never constructed,
-// so its arrays are never allocated and its sweeps never run.
+//   prepare()   per-particle state (damage on stress, the gradient correction's own walk,
+//               artificial stress tensor)
+//   forces pass one neighbour walk adding every force term to the acceleration (momentum,
+//               viscosity, artificial stress)
+//   finish()    per-particle forces and rates (damage growth, plate contact)
+// The two passes are composed by the solver from the pair functions of the terms the scene chose
+// (terms/pair_pass.hpp); the phases here are one virtual call per phase, never per particle. A term
+// not in the scene is never constructed, so its arrays are never allocated and it joins no pass.
 #include <limits>
 #include <optional>
 #include <string>
@@ -63,9 +66,7 @@ class Term {
   /// Allocate the particle arrays this term owns (called once at set-up).
   virtual void allocate(Particles<D>&) {}
   virtual void prepare(StepContext<D>&) {}
-  virtual void forces(StepContext<D>&) {}
   virtual void finish(StepContext<D>&) {}
-  virtual void rates(StepContext<D>&) {}
   /// Called after a full step of length dt (e.g. to integrate contact work).
   virtual void after_step(const StepContext<D>&, double /*dt*/) {}
   virtual TimeStepLimit time_step(const StepContext<D>&) const { return {}; }
@@ -89,7 +90,7 @@ class Term {
   /// Integrate this term's own state variables (e.g. stress, damage) over dt with their rates.
   virtual void update(Particles<D>&, double /*dt*/) {}
 
-  std::uint64_t sweeps = 0;  ///< how many times a sweep of this term ran (for tests)
+  std::uint64_t sweeps = 0;  ///< how many times a phase or pass of this term ran (for tests)
 };
 
 }  // namespace sim
