@@ -1,0 +1,117 @@
+// The fused passes (terms/pair_pass.hpp): walking the neighbours once for several terms gives
+// every particle the same bits as one walk per term, in any order of composition that keeps the
+// stores in order; and the forces pass conserves linear momentum (every pair function is
+// antisymmetric in i and j), checked on a paper disc in mid-impact (damage, plate, stress waves).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/build.hpp"
+#include "sim/scene/scene_toml.hpp"
+#include "sim/terms/artificial_stress.hpp"
+#include "sim/terms/artificial_viscosity.hpp"
+#include "sim/terms/continuity.hpp"
+#include "sim/terms/elasticity.hpp"
+#include "sim/terms/momentum.hpp"
+#include "sim/terms/pair_pass.hpp"
+
+namespace {
+
+struct DiscInImpact {
+  sim::Scene scene;
+  std::unique_ptr<sim::Solver<2>> solver;
+  DiscInImpact() {
+    scene = sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml",
+                            {"target_count=1500", "output.dir=\"/tmp\""});
+    solver = sim::build_solver<2>(scene);
+    for (int k = 0; k < 60; ++k) solver->step();  // into contact: stress, damage, approaching pairs
+  }
+};
+
+TEST(PairPass, FusedForcesEqualOneWalkPerTermBitForBit) {
+  DiscInImpact d;
+  sim::Particles<2> p = d.solver->particles();
+  const auto& pairs = d.solver->pairs();
+  const std::size_t n = p.size();
+  sim::StepContext<2> ctx{p, pairs, d.solver->setup().kernel, d.solver->setup().materials, d.scene.spacing,
+                          0, 0};
+  std::vector<sim::MatD<2>> s(n);
+  for (std::size_t i = 0; i < n; ++i)
+    s[i] = sim::scaled_stress<2>(p.stress[i], p.rho[i], &p.gradient_correction[i]);
+  sim::ArtificialViscosity<2> viscosity(d.scene.viscosity, d.scene.time.cfl);
+  sim::ArtificialStress<2> stress(d.scene.artificial_stress);
+  sim::MomentumPair<2> momentum{&p, &s};
+
+  auto viscous = viscosity.pair(ctx);
+  auto tensile = stress.pair(ctx);
+  sim::gather<2>(pairs, n, momentum, viscous, tensile);
+  const auto fused = p.a;
+  const double fused_mu = viscosity.time_step(ctx).dt;
+
+  sim::gather<2>(pairs, n, momentum);
+  viscous = viscosity.pair(ctx);
+  sim::gather<2>(pairs, n, viscous);
+  sim::gather<2>(pairs, n, tensile);
+  std::size_t moving = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(fused[i], p.a[i]) << "particle " << i;
+    moving += fused[i].norm() > 0;
+  }
+  EXPECT_EQ(fused_mu, viscosity.time_step(ctx).dt);  // the pass-wide max reduced the same
+  EXPECT_GT(moving, n / 2);
+
+  // Linear momentum: sum_i m_i a_i vanishes to round-off against the sum of |m_i a_i|.
+  sim::Vec<2> total = sim::Vec<2>::Zero();
+  double scale = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    total += p.mass[i] * fused[i];
+    scale += p.mass[i] * fused[i].norm();
+  }
+  EXPECT_LT(total.norm(), 1e-12 * scale);
+}
+
+TEST(PairPass, FusedRatesEqualOneWalkPerTermBitForBit) {
+  DiscInImpact d;
+  sim::Particles<2> fused = d.solver->particles(), alone = fused;
+  const auto& pairs = d.solver->pairs();
+  const std::size_t n = fused.size();
+  const double dt = 1e-8;
+  const auto& kernel = d.solver->setup().kernel;
+  const auto& materials = d.solver->setup().materials;
+  sim::StepContext<2> cf{fused, pairs, kernel, materials, d.scene.spacing, 0, dt};
+  sim::StepContext<2> ca{alone, pairs, kernel, materials, d.scene.spacing, 0, dt};
+  sim::Continuity<2> continuity;
+  sim::Elasticity<2> elasticity(true);
+  auto c1 = continuity.pair(cf);
+  auto e1 = elasticity.pair(cf);
+  sim::gather<2>(pairs, n, c1, e1);
+  auto c2 = continuity.pair(ca);
+  auto e2 = elasticity.pair(ca);
+  sim::gather<2>(pairs, n, e2);  // the other order: the two terms touch different fields
+  sim::gather<2>(pairs, n, c2);
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(fused.drho[i], alone.drho[i]) << "particle " << i;
+    ASSERT_EQ(fused.S[i], alone.S[i]) << "particle " << i;
+    changed += fused.S[i] != d.solver->particles().S[i];
+  }
+  EXPECT_GT(changed, n / 2);
+}
+
+TEST(PairPass, ComposeKeepsOnlyTheChosenTermsInOrder) {
+  std::string order;
+  struct Named {
+    char c;
+  };
+  std::optional<Named> a = Named{'a'}, none, b = Named{'b'};
+  sim::compose(
+      [&](auto&... t) {
+        order.clear();
+        ((order += t.c), ...);
+      },
+      std::tuple<Named>(Named{'m'}), a, none, b);
+  EXPECT_EQ(order, "mab");
+}
+
+}  // namespace
