@@ -33,8 +33,12 @@ Solver<D>::Solver(Particles<D> particles, SolverSetup<D> setup, std::vector<std:
     if (auto* a = dynamic_cast<ArtificialStress<D>*>(t.get())) artificial_stress_ = a;
   }
   evaluate_forces();
-  // Health references: E_0, and the bounding region (start box grown by escape_margin sizes on
-  // every non-periodic axis).
+  set_health_references();
+}
+
+template <int D>
+void Solver<D>::set_health_references() {
+  // E_0, and the bounding region (start box grown by escape_margin sizes on every non-periodic axis).
   e0_ = energies().total();
   region_min_.setConstant(-std::numeric_limits<double>::infinity());
   region_max_.setConstant(std::numeric_limits<double>::infinity());
@@ -79,7 +83,12 @@ void Solver<D>::evaluate_forces() {
   const ScopedThreads threads(tuner_.threads());
   if (term_seconds_.size() != terms_.size()) term_seconds_.assign(terms_.size(), 0.0);
   auto t0 = Clock::now();
-  search_->build(p_.x, setup_.kernel, pairs_);
+  try {
+    search_->build(p_.x, setup_.kernel, pairs_);
+  } catch (const NeighborSearchError& e) {  // a health stop: the run ends with its last good state
+    stop("neighbour_search", p_.size(), e.what(),
+         "the particles no longer fit the neighbour search (debris flown far, or too many particles)");
+  }
   search_seconds_ += seconds_since(t0);
   const std::size_t n = p_.size();
   const bool elastic = !p_.S.empty();
@@ -152,7 +161,8 @@ StepInfo Solver<D>::choose_time_step() const {
 
 template <int D>
 std::vector<std::string> Solver<D>::limiter_names() const {
-  return {"max_dt", "cfl", "force", "viscosity", "contact", "damage"};
+  // "none": the row of a state no step has led to yet (the first row of every run).
+  return {"max_dt", "cfl", "force", "viscosity", "contact", "damage", "none"};
 }
 
 template <int D>
@@ -186,6 +196,9 @@ StepInfo Solver<D>::advance() {
   last_good_.last_dt = last_dt_;
   last_good_.steps = steps_;
   health_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - copy0).count();
+  // The health references are those of the state the run starts from, which may have been set by
+  // hand after construction (particles(): e.g. a velocity field); a resumed run keeps the scene's.
+  if (steps_ == 0) set_health_references();
   const StepInfo info = choose_time_step();
   const double dt = info.dt;
   check_time_step(info);

@@ -45,7 +45,8 @@ struct StepInfo {
 };
 
 /// Thrown when the state becomes unphysical or a health bound is crossed. `check` names the health
-/// check ("non_finite", "dt_floor", "energy_growth", "escape", "penetration"), `particle` the
+/// check ("non_finite", "dt_floor", "energy_growth", "escape", "penetration",
+/// "neighbour_search"), `particle` the
 /// particle id (-1 if none), `quantity` what was out of bounds; what() is the full message with the
 /// likely cause. The solver state at the throw is the bad one: restore_last_good() rolls it back.
 struct SolverError : std::runtime_error {
@@ -139,6 +140,7 @@ class Solver {
  private:
   StepInfo advance();  ///< the step itself, on the current thread count
   void check_health() const;
+  void set_health_references();  ///< E_0 and the bounding region, from the current state
   [[noreturn]] void stop(const std::string& check, std::size_t index, const std::string& quantity,
                          const std::string& cause) const;
   void check_time_step(const StepInfo& info);
@@ -171,7 +173,8 @@ class Solver {
   double search_seconds_ = 0, core_seconds_ = 0, forces_pass_seconds_ = 0, rates_pass_seconds_ = 0,
          integrate_seconds_ = 0;
   std::vector<double> term_seconds_;
-  // Health-check references, fixed at construction (bounding region, E_0) and at the first step (dt_0).
+  // Health-check references: the bounding region and E_0 of the state the first step starts from
+  // (set at construction, and again before the first step), and dt_0 (the first step's).
   double e0_ = 0, dt0_ = 0;
   double health_seconds_ = 0;
   Vec<D> region_min_, region_max_;

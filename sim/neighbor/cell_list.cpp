@@ -108,7 +108,10 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
   long total = 1;
   for (int a = 0; a < D; ++a) total *= ncell[a];
   if (total > static_cast<long>(64 * n + 1024))
-    throw std::runtime_error("neighbour grid too large: particles spread over too large a region");
+    throw NeighborSearchError(
+        "neighbour grid too large: the particles spread over " + std::to_string(total) + " cells of " +
+        std::to_string(radius) + " m for " + std::to_string(n) +
+        " particles (debris far from the body: a smaller domain.escape_margin stops such a run earlier)");
 
   auto cell_coord = [&](const Vec<D>& p, int a) {
     long c = static_cast<long>(std::floor((p[a] - lo[a]) / cell[a]));
@@ -181,7 +184,7 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
     });
     out.offset[i + 1] = count;
   }
-  for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+  counts_to_offsets(out.offset);
   fit(out.j, out.offset[n]);
   // Pass 2: fill, then put each row (its neighbours j > i) in ascending order (the canonical order).
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
@@ -220,7 +223,7 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
       count += separation(i, candidates.j[c]).squaredNorm() < support2;
     out.offset[i + 1] = count;
   }
-  for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+  counts_to_offsets(out.offset);
   resize_pairs(out, out.offset[n]);
   // Pass 2: their kernel values, computed once per pair and step for every sweep.
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)

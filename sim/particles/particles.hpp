@@ -42,6 +42,10 @@ struct Particles {
   std::vector<std::uint32_t> flaw_begin;                      ///< CSR offsets into flaw_strain (weibull mode)
   std::vector<double> flaw_strain;       ///< sorted flaw activation strains (weibull mode)
   std::vector<double> effective_strain;  ///< eq. 3 effective tensile strain
+  // Optional: the plate's force on the particle at the last force evaluation ("plate_contact": the
+  // work over a step takes the forces at both ends). Kept with the particle, not by array
+  // position, so that reordering or migrating particles carries it along.
+  std::vector<V> plate_force;
 
   std::size_t size() const { return x.size(); }
 
@@ -70,7 +74,7 @@ struct Particles {
     return b(id) + b(body) + b(material) + b(clamped) + b(x) + b(v) + b(a) + b(mass) + b(rho) + b(drho) +
            b(pressure) + b(sound_speed) + b(stress) + b(S) + b(gradient_correction) + b(R) + b(damage) +
            b(damage_root) + b(damage_root_rate) + b(strain_threshold) + b(flaw_begin) + b(flaw_strain) +
-           b(effective_strain);
+           b(effective_strain) + b(plate_force);
   }
 };
 

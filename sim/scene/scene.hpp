@@ -165,7 +165,8 @@ struct SceneError : std::runtime_error {
   std::string file, key, value, reason;
 };
 
-/// The terms a scene may list, in the order the step applies them.
+/// The terms a scene may list (in any order: sim/build.cpp orders them as the step needs, damage
+/// first, since its phases change the stress the others read).
 inline const std::vector<std::string>& known_terms() {
   static const std::vector<std::string> t{"continuity", "elasticity", "artificial_viscosity",
                                           "artificial_stress", "damage", "plate_contact"};

@@ -27,20 +27,21 @@ class PlateContact final : public Term<D> {
     normal_.normalize();
   }
   std::string name() const override { return "plate_contact"; }
+  void allocate(Particles<D>& p) override { p.plate_force.assign(p.size(), Vec<D>::Zero()); }
 
   void finish(StepContext<D>& c) override {
     auto& p = c.p;
     const std::size_t n = p.size();
     force_.assign(n, 0.0);
     power_.assign(n, 0.0);
-    if (previous_.size() != n) previous_.assign(n, Vec<D>::Zero());
+    auto& previous = p.plate_force;  // the force at the start of the step, x_n
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) {
       const double d = (p.x[i] - point_).dot(normal_);
       const double overlap = r0_ - d;
       if (overlap <= 0 || p.clamped[i]) {
-        power_[i] = 0.5 * previous_[i].dot(p.v[i]);  // leaving contact during the step
-        previous_[i].setZero();
+        power_[i] = 0.5 * previous[i].dot(p.v[i]);  // leaving contact during the step
+        previous[i].setZero();
         continue;
       }
       const double fn = k_ * overlap;
@@ -57,8 +58,8 @@ class PlateContact final : public Term<D> {
       // Work over the step just taken, x_n -> x_{n+1} = x_n + dt v_{n+1/2}, by the mean of the
       // forces at both ends: exact for the linear spring, so an elastic bounce returns W = 0.
       // (F(x_{n+1}) . v_{n+1/2} alone overcounts by k |dx|^2 every step.)
-      power_[i] = 0.5 * (previous_[i] + f).dot(p.v[i]);
-      previous_[i] = f;
+      power_[i] = 0.5 * (previous[i] + f).dot(p.v[i]);
+      previous[i] = f;
     }
     // Serial sums: the same answer whatever the thread count.
     total_force_ = 0;
@@ -73,7 +74,7 @@ class PlateContact final : public Term<D> {
     ++this->sweeps;
   }
   void after_step(const StepContext<D>&, double dt) override { totals_.work += total_power_ * dt; }
-  // previous_ needs no saving: finish() sets it from the positions alone.
+  // plate_force needs no saving: finish() sets it from the positions alone.
   void save_state(io::RestartState& s) const override {
     s.scalars["plate_contact.work"] = totals_.work;
     s.scalars["plate_contact.max_overlap"] = totals_.max_overlap;
@@ -126,7 +127,6 @@ class PlateContact final : public Term<D> {
   Vec<D> point_ = Vec<D>::Zero(), normal_ = Vec<D>::Zero();
   double friction_, k_, r0_;
   std::vector<double> force_, power_;
-  std::vector<Vec<D>> previous_;  ///< each particle's contact force at the start of the step
   double total_force_ = 0, total_power_ = 0, min_mass_ = 0;
   /// What accumulates over the run (not derivable from the state): restart data and rollback.
   struct Totals {
