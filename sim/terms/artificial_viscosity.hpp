@@ -15,43 +15,46 @@ class ArtificialViscosity final : public Term<D> {
  public:
   ArtificialViscosity(const ArtificialViscosityConfig& c, double cfl) : cfg_(c), cfl_(cfl) {}
   std::string name() const override { return "artificial_viscosity"; }
-  /// The pair function of the forces pass (terms/pair_pass.hpp). Pi_ij is formed from the pair
-  /// itself on both sides of the pair, not stored: every factor is symmetric in i and j bit for bit
-  /// (dx and v_ij both change sign, c_ij and rho_ij are commutative sums), so Pi_ij = Pi_ji exactly.
+  /// Pi_ij = Pi_ji (the same numbers in either order), so it is computed once per pair, in the
+  /// row of the pair's lower index, before the forces pass gathers it.
+  void prepare(StepContext<D>& c) override {
+    auto& p = c.p;
+    const auto& nl = c.pairs;
+    const double h = c.kernel.h, eta2h2 = cfg_.eta * cfg_.eta * h * h;
+    const std::size_t n = p.size();
+    fit(pi_, nl.j.size());
+    double mu_max = 0;
+#pragma omp parallel for schedule(static) reduction(max : mu_max) if (n >= kMinParallelParticles)
+    for (std::size_t i = 0; i < n; ++i) {
+      nl.for_each_row_pair(i, [&](std::uint32_t j, std::uint32_t k, const Vec<D>& dx) {
+        // Receding pairs (v_ij . x_ij >= 0) get mu = 0, hence Pi_ij = 0 and a zero contribution:
+        // no branch, which the approach/recede pattern would mispredict.
+        const double r = std::sqrt(dx.squaredNorm());  // as the search computed r (r * r != |dx|^2)
+        const double vr = std::min((p.v[i] - p.v[j]).dot(dx), 0.0);
+        const double mu = h * vr / (r * r + eta2h2);
+        const double c_ij = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
+        const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
+        pi_[k] = (-cfg_.alpha * c_ij * mu + cfg_.beta * mu * mu) / rho_ij;
+        mu_max = std::max(mu_max, -mu);
+      });
+    }
+    mu_max_ = mu_max;
+  }
+  /// The pair function of the forces pass (terms/pair_pass.hpp).
   struct Pair {
     Particles<D>* p;
-    double alpha, beta, h, eta2h2;
-    double* mu_max;  ///< the term's, for its time-step bound
+    const double* pi;  ///< Pi_ij by pair
     struct Sum {
       Vec<D> acc = Vec<D>::Zero();
-      double mu_max = 0;
     };
-    struct Totals {
-      double mu_max = 0;
-    };
-    void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
-      // Receding pairs (v_ij . x_ij >= 0) get mu = 0, hence Pi_ij = 0 and a zero contribution:
-      // no branch, which the approach/recede pattern would mispredict.
-      const double r = std::sqrt(q.dx.squaredNorm());  // as the search computed r (r * r != |dx|^2)
-      const double vr = std::min((p->v[i] - p->v[q.j]).dot(q.dx), 0.0);
-      const double mu = h * vr / (r * r + eta2h2);
-      const double c_ij = 0.5 * (p->sound_speed[i] + p->sound_speed[q.j]);
-      const double rho_ij = 0.5 * (p->rho[i] + p->rho[q.j]);
-      const double pi = (-alpha * c_ij * mu + beta * mu * mu) / rho_ij;
-      sum.acc -= p->mass[q.j] * pi * q.grad_w;
-      sum.mu_max = std::max(sum.mu_max, -mu);
+    void add(std::size_t, const PairView<D>& q, Sum& sum) const {
+      sum.acc -= p->mass[q.j] * pi[q.k] * q.grad_w;
     }
-    void store(std::size_t i, const Sum& sum, Totals& t) const {
-      p->a[i] += sum.acc;
-      t.mu_max = std::max(t.mu_max, sum.mu_max);
-    }
-    void merge(const Totals& t) const { *mu_max = std::max(*mu_max, t.mu_max); }
+    void store(std::size_t i, const Sum& sum) const { p->a[i] += sum.acc; }
   };
   Pair pair(StepContext<D>& c) {
-    mu_max_ = 0;
     ++this->sweeps;
-    const double h = c.kernel.h;
-    return {&c.p, cfg_.alpha, cfg_.beta, h, cfg_.eta * cfg_.eta * h * h, &mu_max_};
+    return {&c.p, pi_.data()};
   }
   /// Monaghan's viscous Courant condition: dt <= C h / (c + 0.6 (alpha c + beta mu_max)).
   TimeStepLimit time_step(const StepContext<D>& c) const override {
@@ -65,6 +68,7 @@ class ArtificialViscosity final : public Term<D> {
   ArtificialViscosityConfig cfg_;
   double cfl_;
   double mu_max_ = 0;
+  std::vector<double> pi_;  ///< Pi_ij per pair (scratch, kept between steps)
 };
 
 }  // namespace sim

@@ -5,12 +5,12 @@
 //   struct Sum { ... };                                 what particle i sums over its neighbours
 //   void add(std::size_t i, const PairView<D>&, Sum&)   one neighbour's contribution (reads only)
 //   void store(std::size_t i, const Sum&)               writes particle i's result
-// and, for a value reduced over all particles (e.g. the largest viscous mu),
-//   struct Totals { ... };  void store(i, const Sum&, Totals&);  void merge(const Totals&)
-// (merge must not depend on the order of the threads: a max, never a floating-point sum).
 // Every term keeps its own Sum, and stores run in the order the terms are given: each particle's
 // result is the same bits as when every term walked the neighbours alone, one pass per term.
-// No pair function may read what a store of the same pass writes.
+// No pair function may read what a store of the same pass writes. Work that is symmetric in the
+// pair (the viscous Pi_ij) is cheaper once per pair before the pass than twice inside it: with
+// Pi_ij formed on both sides, the fused forces pass took 4 % more CPU time than the unfused
+// step (docs/performance-notes.md, 2026-12-17).
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -20,56 +20,16 @@
 
 namespace sim {
 
-namespace pass_detail {
-template <class T>
-concept HasTotals = requires {
-  typename T::Totals;
-};
-
-template <class T>
-struct TotalsOf {
-  struct type {};
-};
-template <HasTotals T>
-struct TotalsOf<T> {
-  using type = typename T::Totals;
-};
-}  // namespace pass_detail
-
 /// Walks the neighbours of particles [0, n) once, calling every term's add() for each neighbour
 /// and then every term's store(), in argument order.
 template <int D, class... Terms>
 void gather(const NeighborList<D>& pairs, std::size_t n, Terms&... terms) {
-  using Totals = std::tuple<typename pass_detail::TotalsOf<Terms>::type...>;
-#pragma omp parallel if (n >= kMinParallelParticles)
-  {
-    Totals totals;
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      std::tuple<typename Terms::Sum...> sums;
-      pairs.for_each_neighbor(
-          i, [&](const PairView<D>& q) { std::apply([&](auto&... s) { (terms.add(i, q, s), ...); }, sums); });
-      [&]<std::size_t... k>(std::index_sequence<k...>) {
-        (
-            [&] {
-              if constexpr (pass_detail::HasTotals<Terms>)
-                terms.store(i, std::get<k>(sums), std::get<k>(totals));
-              else
-                terms.store(i, std::get<k>(sums));
-            }(),
-            ...);
-      }
-      (std::index_sequence_for<Terms...>{});
-    }
-#pragma omp critical(sphfrac_pass_totals)
-    [&]<std::size_t... k>(std::index_sequence<k...>) {
-      (
-          [&] {
-            if constexpr (pass_detail::HasTotals<Terms>) terms.merge(std::get<k>(totals));
-          }(),
-          ...);
-    }
-    (std::index_sequence_for<Terms...>{});
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::tuple<typename Terms::Sum...> sums;
+    pairs.for_each_neighbor(
+        i, [&](const PairView<D>& q) { std::apply([&](auto&... s) { (terms.add(i, q, s), ...); }, sums); });
+    std::apply([&](const auto&... s) { (terms.store(i, s), ...); }, sums);
   }
 }
 

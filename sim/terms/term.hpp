@@ -8,8 +8,8 @@
 //               the pass, as elasticity does with S, so no rate array is kept for it)
 //   update()    integrate each term's own state by dt (damage); density and x by the core
 //   then at x_{n+1}: neighbour search, EOS, stress = -p I + S (core), and the forces:
-//   prepare()   per-particle state (damage on stress, the gradient correction's own walk,
-//               artificial stress tensor)
+//   prepare()   per-particle and per-pair state (damage on stress, the gradient correction's own
+//               walk, the viscous Pi_ij of each pair, artificial stress tensor)
 //   forces pass one neighbour walk adding every force term to the acceleration (momentum,
 //               viscosity, artificial stress)
 //   finish()    per-particle forces and rates (damage growth, plate contact)

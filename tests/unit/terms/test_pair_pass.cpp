@@ -43,14 +43,13 @@ TEST(PairPass, FusedForcesEqualOneWalkPerTermBitForBit) {
   sim::ArtificialStress<2> stress(d.scene.artificial_stress);
   sim::MomentumPair<2> momentum{&p, &s};
 
+  viscosity.prepare(ctx);  // Pi_ij of every pair
   auto viscous = viscosity.pair(ctx);
   auto tensile = stress.pair(ctx);
   sim::gather<2>(pairs, n, momentum, viscous, tensile);
   const auto fused = p.a;
-  const double fused_mu = viscosity.time_step(ctx).dt;
 
   sim::gather<2>(pairs, n, momentum);
-  viscous = viscosity.pair(ctx);
   sim::gather<2>(pairs, n, viscous);
   sim::gather<2>(pairs, n, tensile);
   std::size_t moving = 0;
@@ -58,7 +57,6 @@ TEST(PairPass, FusedForcesEqualOneWalkPerTermBitForBit) {
     ASSERT_EQ(fused[i], p.a[i]) << "particle " << i;
     moving += fused[i].norm() > 0;
   }
-  EXPECT_EQ(fused_mu, viscosity.time_step(ctx).dt);  // the pass-wide max reduced the same
   EXPECT_GT(moving, n / 2);
 
   // Linear momentum: sum_i m_i a_i vanishes to round-off against the sum of |m_i a_i|.
