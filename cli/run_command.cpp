@@ -4,8 +4,11 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,6 +16,7 @@
 #include "cli/commands.hpp"
 #include "sim/io/output_error.hpp"
 #include "sim/run.hpp"
+#include "sim/scene/plausibility.hpp"
 #include "sim/scene/scene_toml.hpp"
 #include "sim/solver.hpp"
 
@@ -42,6 +46,8 @@ struct RunArgs {
   bool quiet = false;
   std::string summary_json;
   int threads = 0;
+  std::optional<double> memory_limit;  ///< bytes; default: the memory available
+  bool ignore_memory_estimate = false;
 };
 
 void print_progress(const sim::RunProgress& p) {
@@ -78,12 +84,45 @@ void write_summary_json(const std::string& path, const sim::Scene& scene, const 
       {"parallel_steps", s.parallel_steps},
       {"time_by_part", parts},
       {"limiter_steps", limiters},
-      {"energy_drift", s.energy_drift},
+      {"energy_dissipated", -s.energy_drift},  // (E_0 + W_contact - E_end) / E_0
       {"interrupted", s.interrupted},
   };
   std::ofstream out(path);
   out << j.dump(2) << "\n";
   if (!out) throw sim::io::OutputError(path, "the run summary could not be written");
+}
+
+// Empty when `path` can be written, else why not. Found before the run, so that a long run does
+// not end without its summary; a file that did not exist is removed again.
+std::string unwritable(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool existed = fs::exists(path, ec);
+  if (existed && fs::is_directory(path, ec)) return "is a directory";
+  std::ofstream probe(path, std::ios::app);
+  if (!probe) return std::string("cannot be written: ") + std::strerror(errno);
+  probe.close();
+  if (!existed) fs::remove(path, ec);
+  return {};
+}
+
+// The run's size and the scene's plausibility, before any work: prints the particle count, the
+// spacing (and the target_count it was solved for), memory and steps, and the warnings; false
+// (exit 2) when the memory estimate exceeds the limit.
+bool check_before_run(const sim::Scene& scene, const RunArgs& a) {
+  const sim::RunEstimate e = sim::estimate_run(scene);
+  std::cout << scene.source << ": " << sim::describe(e) << "\n";
+  for (const auto& w : sim::plausibility_warnings(scene)) std::cerr << "sphfrac run: warning: " << w << "\n";
+  for (const auto& n : sim::plausibility_notes(scene)) std::cerr << "sphfrac run: note: " << n << "\n";
+  if (a.ignore_memory_estimate) return true;
+  const std::optional<double> limit = a.memory_limit ? a.memory_limit : sim::available_memory_bytes();
+  if (!limit) return true;
+  const std::string why = sim::memory_refusal(
+      scene, e, *limit,
+      a.memory_limit ? "given by --memory-limit" : "this machine has available (MemAvailable)");
+  if (why.empty()) return true;
+  std::cerr << "sphfrac run: " << why << "\n";
+  return false;
 }
 
 int run_command(const RunArgs& a) {
@@ -103,6 +142,12 @@ int run_command(const RunArgs& a) {
       std::cerr << "sphfrac run: bad scene: " << e.what() << "\n";
       return 2;
     }
+  if (!a.summary_json.empty())
+    if (const std::string why = unwritable(a.summary_json); !why.empty()) {
+      std::cerr << "sphfrac run: --summary-json " << a.summary_json << ": " << why << "\n";
+      return 2;
+    }
+  if (a.resume.empty() && !check_before_run(scene, a)) return 2;
   sim::RunOptions opt;
   opt.checkpoint_every = a.checkpoint_every;
   opt.threads = a.threads;
@@ -118,10 +163,11 @@ int run_command(const RunArgs& a) {
     if (tty && !a.quiet) std::fprintf(stderr, "\n");
     std::cout << fmt::format(
         "{}: {} particles, {} steps to t = {:.4g} ms in {:.2f} s wall ({:.3g} particle-steps/s)\n"
-        "  energy drift (E_end - E_0 - W_contact)/E_0 = {:+.3e}; min dt {:.3e} s ({})\n",
+        "  energy dissipated (E_0 + W_contact - E_end)/E_0 = {:+.3e} (viscosity, damage); min dt {:.3e} s "
+        "({})\n",
         scene.source, s.particles, s.steps, s.physical_time * 1e3, s.wall_seconds,
-        s.particles * static_cast<double>(s.steps) / std::max(s.wall_seconds, 1e-9), s.energy_drift, s.min_dt,
-        s.min_dt_limiter);
+        s.particles * static_cast<double>(s.steps) / std::max(s.wall_seconds, 1e-9), -s.energy_drift,
+        s.min_dt, s.min_dt_limiter);
     std::string limiters;
     for (const auto& [name, n] : s.limiter_steps) limiters += fmt::format(" {} {},", name, n);
     if (!limiters.empty()) limiters.pop_back();
@@ -179,7 +225,7 @@ void register_run(CLI::App& app, ExitCode& code) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run a scene (TOML) and write RUN.h5 + RUN.xdmf");
   cmd->add_option("scene", args->scene, "Scene file (TOML)")->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", args->out_dir, "Output folder (overrides output.dir)");
+  cmd->add_option("-o,--output,--out", args->out_dir, "Output folder (overrides output.dir)");
   cmd->add_option("--set", args->overrides, "Override a scene key: key=value (repeatable)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar");
   cmd->add_option(
@@ -198,6 +244,12 @@ void register_run(CLI::App& app, ExitCode& code) {
       ->capture_default_str();
   cmd->add_option("--summary-json", args->summary_json,
                   "Also write the run's summary (counts, wall time by part, in seconds) to this JSON file");
+  cmd->add_option("--memory-limit", args->memory_limit,
+                  "Refuse a run whose memory estimate exceeds this size, e.g. 8GB (default: the memory "
+                  "available, MemAvailable in /proc/meminfo)")
+      ->transform(CLI::AsSizeValue(true));
+  cmd->add_flag("--ignore-memory-estimate", args->ignore_memory_estimate,
+                "Run even when the memory estimate exceeds the limit");
   cmd->callback([args, &code]() { code = run_command(*args); });
 }
 

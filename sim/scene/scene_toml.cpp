@@ -16,6 +16,7 @@
 
 #include "sim/geometry/lattice.hpp"
 #include "sim/geometry/shapes.hpp"
+#include "sim/scene/plausibility.hpp"
 
 namespace sim {
 namespace {
@@ -644,7 +645,7 @@ Scene convert(const Ctx& ctx0, const toml::table& root) {
   Section top(ctx, root, "");
   top.allow({"dimension", "spacing", "target_count", "smoothing_factor", "kernel", "seed", "terms",
              "materials", "bodies", "elasticity", "artificial_viscosity", "artificial_stress", "damage",
-             "plate", "domain", "health", "time", "output"});
+             "plate", "domain", "health", "time", "output", "paper_case"});
   Scene s;
   const long long dim = top.integer("dimension").value_or(s.dimension);
   if (dim != 2 && dim != 3) top.fail("dimension", "must be 2 or 3");
@@ -667,6 +668,8 @@ Scene convert(const Ctx& ctx0, const toml::table& root) {
   const long long seed = top.integer("seed").value_or(static_cast<long long>(s.seed));
   if (seed < 0) top.fail("seed", "must be >= 0");
   s.seed = static_cast<std::uint64_t>(seed);
+  // Read by the analysis only (sphfrac compare): the paper case whose numbers go beside the run's.
+  top.choice("paper_case", "none", {"none", "disc", "annulus", "square"});
   if (!top.has("terms")) top.missing("terms", "known terms: " + list(known_terms()));
   s.terms = top.strings("terms");
   check_names(top, "terms", s.terms, known_terms(), "term");
@@ -689,6 +692,7 @@ Scene convert(const Ctx& ctx0, const toml::table& root) {
   check_references(ctx, s);
   if (s.target_count) s.spacing = spacing_for_count(ctx, s);
   check_particle_counts(ctx, s);
+  check_plate_overlap(s, ctx.file);
   check_output_dir(ctx, s.output.dir);  // last: the only check with a side effect
   return s;
 }

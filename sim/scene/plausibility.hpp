@@ -1,0 +1,59 @@
+#pragma once
+// Checks of a valid scene against what a run will cost and what a rock looks like: the checks that
+// catch a typo or a unit slip before any work. Three kinds:
+//  - the plate overlap at load time (a refusal, SceneError; scene_toml.cpp calls it);
+//  - the run's size: particles, spacing, memory and steps, estimated before any work, which the run
+//    command prints and refuses (exit 2) when the memory exceeds the machine's;
+//  - warnings, not refusals, on values outside the plausible range for rock (they name the key and
+//    the unit expected) and on scenes where nothing can happen (no body moves towards the plate, a
+//    seed that draws nothing).
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scene/scene.hpp"
+
+namespace sim {
+
+/// What a run of the scene will take, from its particle count alone.
+struct RunEstimate {
+  std::size_t particles = 0;         ///< of all bodies, from the lattice fill
+  double spacing = 0;                ///< dx (m)
+  std::optional<long> target_count;  ///< when dx was solved for it
+  double bytes_per_particle = 0;     ///< peak resident bytes a particle adds
+  double fixed_bytes = 0;            ///< the program before any particle
+  double memory_bytes = 0;           ///< fixed_bytes + particles * bytes_per_particle
+  double min_steps = 0;              ///< time.end over the first step's Courant bound: a lower bound
+  std::string basis;                 ///< where the per-particle figure comes from
+};
+
+/// Fills every body (as the solver will) and estimates memory and steps.
+RunEstimate estimate_run(const Scene& scene);
+
+/// One line for the user: particles, spacing (and the target_count it was solved for), memory and
+/// the lower bound on steps.
+std::string describe(const RunEstimate& e);
+
+/// The memory the machine has for a new process (bytes): MemAvailable of /proc/meminfo, else
+/// sysconf(_SC_AVPHYS_PAGES); none when neither answers.
+std::optional<double> available_memory_bytes();
+
+/// Why the run does not fit in `limit` bytes (empty when it fits), naming the spacing.
+std::string memory_refusal(const Scene& scene, const RunEstimate& e, double limit,
+                           const std::string& limit_source);
+
+/// Throws SceneError (naming bodies.<i>.center, the overlap and how far to move the body) when a
+/// body starts overlapping the plate: a particle of radius dx/2 whose centre lies closer than
+/// 0.4 dx to the plate surface (a fifth of the radius allowed for lattice roundoff), or behind it.
+/// Bodies held fixed (clamp_all) are not checked. `file` names the scene in the message.
+void check_plate_overlap(const Scene& scene, const std::string& file);
+
+/// Warnings for the user, each naming the key, the value, the unit expected and why it looks wrong.
+/// Empty for the paper's scenes.
+std::vector<std::string> plausibility_warnings(const Scene& scene);
+
+/// Notes: a seed set in a scene where it draws nothing (threshold flaw mode, or no damage term).
+std::vector<std::string> plausibility_notes(const Scene& scene);
+
+}  // namespace sim
