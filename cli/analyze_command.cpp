@@ -7,6 +7,7 @@
 #include "analysis/report/load_snapshot.hpp"
 #include "analysis/report/write_analysis.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_path.hpp"
 
 namespace cli {
 namespace {
@@ -38,18 +39,25 @@ ExitCode run(AnalyzeArgs& a) {
     read.mass_column = a.mass_column;
     read.damage_column = a.damage_column;
     const auto loaded = analysis::load_snapshot(a.input, read, a.initial_speed, a.options.impact_direction);
+    const std::filesystem::path out =
+        a.out.empty() ? beside(a.input, "-analysis") : std::filesystem::path(a.out);
+    if (const std::string why = prepare_output_dir(out); !why.empty()) {
+      std::cerr << "sphfrac analyze: output folder " << out.string() << ": " << why << "\n";
+      return 2;
+    }
     if (!loaded.note.empty()) std::cerr << "sphfrac analyze: note: " << loaded.note << "\n";
     const auto result = analysis::analyze_loaded(loaded, a.options);
-    const std::filesystem::path out =
-        a.out.empty() ? std::filesystem::path(std::filesystem::path(a.input).stem().string() + "-analysis")
-                      : std::filesystem::path(a.out);
     analysis::write_analysis(loaded.particles, result, out, {.plots = !a.no_plots});
-    std::cout << "sphfrac analyze: " << result.rock.fragment_count << " fragments, debris "
+    const auto n = result.rock.fragment_count;
+    std::cout << "sphfrac analyze: " << n << (n == 1 ? " fragment" : " fragments") << ", debris "
               << 100.0 * result.rock.debris_mass_fraction << " % of the mass; wrote "
               << (out / "report.md").string() << "\n";
     return 0;
   } catch (const analysis::InputError& e) {
     std::cerr << "sphfrac analyze: bad input: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "sphfrac analyze: output " << e.path1().string() << ": " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphfrac analyze: error: " << e.what() << "\n";
@@ -67,7 +75,8 @@ void register_analyze(CLI::App& app, ExitCode& code) {
   auto* t = cmd->add_option("--time", args->time, "snapshot nearest this time since contact (s)");
   cmd->add_option("--frame", args->frame, "snapshot index (negative counts from the end; default: last)")
       ->excludes(t);
-  cmd->add_option("-o,--out", args->out, "output directory (default: <input stem>-analysis)");
+  cmd->add_option("-o,--out,--output", args->out,
+                  "output directory (default: <input stem>-analysis beside the input)");
   auto& o = args->options;
   cmd->add_option(
       "--mass-column", args->mass_column,

@@ -7,6 +7,7 @@
 #include "analysis/report/comparison.hpp"
 #include "analysis/report/load_snapshot.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_path.hpp"
 
 namespace cli {
 namespace {
@@ -23,6 +24,17 @@ struct CompareArgs {
 
 ExitCode run(const CompareArgs& a) {
   try {
+    if (const std::string why = prepare_output_dir(a.out); !why.empty()) {
+      std::cerr << "sphfrac compare: output folder " << a.out << ": " << why << "\n";
+      return 2;
+    }
+    if (!a.reproduction.empty()) {
+      const auto folder = std::filesystem::path(a.reproduction).parent_path();
+      if (const std::string why = prepare_output_dir(folder.empty() ? "." : folder); !why.empty()) {
+        std::cerr << "sphfrac compare: --reproduction " << a.reproduction << ": " << why << "\n";
+        return 2;
+      }
+    }
     std::vector<analysis::ComparedRun> runs;
     for (const auto& input : a.inputs) {
       analysis::ReadOptions read;
@@ -37,11 +49,14 @@ ExitCode run(const CompareArgs& a) {
       analysis::write_reproduction_report(runs, a.reproduction, a.out, command);
       std::cout << "sphfrac compare: wrote " << a.reproduction << "\n";
     }
-    std::cout << "sphfrac compare: " << runs.size() << " runs; wrote "
+    std::cout << "sphfrac compare: " << runs.size() << (runs.size() == 1 ? " run" : " runs") << "; wrote "
               << (std::filesystem::path(a.out) / "comparison.md").string() << "\n";
     return 0;
   } catch (const analysis::InputError& e) {
     std::cerr << "sphfrac compare: bad input: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "sphfrac compare: output " << e.path1().string() << ": " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphfrac compare: error: " << e.what() << "\n";
@@ -54,11 +69,13 @@ ExitCode run(const CompareArgs& a) {
 void register_compare(CLI::App& app, ExitCode& code) {
   auto args = std::make_shared<CompareArgs>();
   auto* cmd = app.add_subcommand("compare", "Per-shape comparison of runs, beside the paper's values");
-  cmd->add_option("runs", args->inputs, "run files; stems disc / annulus / square get the paper's values")
+  cmd->add_option(
+         "runs", args->inputs,
+         "run files; a run whose scene says paper_case = disc, annulus or square gets the paper's values")
       ->required();
   cmd->add_option("--time", args->time,
                   "analyse the snapshot nearest this time since contact (s); default: last");
-  cmd->add_option("-o,--out", args->out, "output directory")->capture_default_str();
+  cmd->add_option("-o,--out,--output", args->out, "output directory")->capture_default_str();
   cmd->add_option("--initial-speed", args->initial_speed,
                   "impact speed (m/s); default: each file's first snapshot");
   cmd->add_option("--damage-threshold", args->options.link.damage_threshold, "debris at or above this damage")

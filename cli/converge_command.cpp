@@ -3,6 +3,7 @@
 // study/ and analysis/convergence.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -83,6 +84,9 @@ ExitCode run(ConvergeArgs& a) {
   } catch (const sim::io::OutputError& e) {
     std::cerr << "sphfrac converge: output error: " << e.what() << "\n";
     return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "sphfrac converge: output " << e.path1().string() << ": " << e.code().message() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphfrac converge: error: " << e.what() << "\n";
     return 1;
@@ -106,7 +110,8 @@ void register_converge(CLI::App& app, ExitCode& code) {
   sp->excludes(ct);
   cmd->add_option("--seeds", o.seeds, "seeds per resolution (weibull flaw mode ensembles); default: the scene's")
       ->delimiter(',');
-  cmd->add_option("-o,--out", o.out, "output directory (runs go to DIR/runs)")->capture_default_str();
+  cmd->add_option("-o,--out,--output", o.out, "output directory (runs go to DIR/runs)")
+      ->capture_default_str();
   cmd->add_option("--set", o.overrides, "override a scene key in every run: key=value (repeatable)");
   cmd->add_option("--exact", args->exact,
                   "exact answer of a quantity: key=value (repeatable), e.g. restitution_mean_speed=1");

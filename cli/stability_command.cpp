@@ -2,6 +2,7 @@
 // scenes and write DIR/stability.md + DIR/stability.csv. Parsing only; the work is in study/stability.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -46,6 +47,9 @@ ExitCode run(study::StabilityOptions& o, bool quiet) {
   } catch (const sim::io::OutputError& e) {
     std::cerr << "sphfrac stability: output error: " << e.what() << "\n";
     return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "sphfrac stability: output " << e.path1().string() << ": " << e.code().message() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphfrac stability: error: " << e.what() << "\n";
     return 1;
@@ -63,7 +67,8 @@ void register_stability(CLI::App& app, ExitCode& code) {
   cmd->add_option("manifest", o->manifest, "Stability manifest (TOML list of scenes and expected outcomes)")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--out", o->out, "Output directory (runs go to DIR/runs)")->capture_default_str();
+  cmd->add_option("-o,--out,--output", o->out, "Output directory (runs go to DIR/runs)")
+      ->capture_default_str();
   cmd->add_flag("--small", o->small,
                 "Run each scene's small version (its `small` overrides in the manifest)");
   cmd->add_option("--only", o->only, "Scene names (file stems) to run, comma separated")->delimiter(',');

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -96,7 +98,9 @@ void write_quantity(std::ostream& o, const Study& s, const QuantityStudy& q) {
 
 std::ofstream open(const fs::path& p) {
   std::ofstream out(p);
-  if (!out) throw std::runtime_error("cannot write " + p.string());
+  if (!out)
+    throw std::filesystem::filesystem_error("cannot write", p,
+                                            std::error_code(errno, std::generic_category()));
   return out;
 }
 

@@ -151,6 +151,20 @@ std::size_t choose_snapshot(const std::string& file, std::size_t count, const st
     if (!std::isfinite(*opt.time)) throw InputError(file, "", "requested time is not finite");
     if (times.size() != count)
       throw InputError(file, "", "snapshots carry no time; select one by frame index");
+    // A time outside the snapshots is an error, as a frame index is: the nearest snapshot of a time
+    // beyond the run would silently be its last. Allowed: up to half the widest gap between
+    // neighbouring snapshots (and a roundoff's width) past the first and the last.
+    std::vector<double> sorted = times;
+    std::sort(sorted.begin(), sorted.end());
+    double gap = 0;
+    for (std::size_t k = 1; k < count; ++k) gap = std::max(gap, sorted[k] - sorted[k - 1]);
+    const double slack =
+        0.5 * gap + 1e-9 * std::max({std::abs(sorted.front()), std::abs(sorted.back()), gap});
+    if (*opt.time < sorted.front() - slack || *opt.time > sorted.back() + slack)
+      throw InputError(
+          file, "",
+          fmt::format("time {:g} s is outside the file's snapshots, which span t = {:g} s to {:g} s",
+                      *opt.time, sorted.front(), sorted.back()));
     std::size_t best = 0;
     for (std::size_t k = 1; k < count; ++k)
       if (std::abs(times[k] - *opt.time) < std::abs(times[best] - *opt.time)) best = k;

@@ -1,6 +1,8 @@
 #include "analysis/plot/canvas.hpp"
 
 #include <array>
+#include <cerrno>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -43,7 +45,9 @@ void set_palettes(plstream& pls) {
 std::unique_ptr<plstream> open_png(const std::filesystem::path& png, int width, int height) {
   {
     std::ofstream probe(png, std::ios::binary);  // PLplot exits the process on open failure
-    if (!probe) throw std::runtime_error("cannot write plot " + png.string());
+    if (!probe)
+      throw std::filesystem::filesystem_error("cannot write the plot", png,
+                                              std::error_code(errno, std::generic_category()));
   }
   auto pls = std::make_unique<plstream>();
   pls->sdev("pngcairo");

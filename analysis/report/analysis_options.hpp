@@ -31,6 +31,11 @@ struct Provenance {
   std::string scene_file;
   std::string version;  ///< version / commit of the code that wrote the run
   std::optional<std::uint64_t> seed;
+  /// The stored scene's flaw mode: "threshold", "weibull", "mixed" (bodies differ) or "none" (no
+  /// damage term); empty when the file holds no scene. The seed draws flaws only in "weibull".
+  std::string flaw_mode;
+  /// The stored scene's paper_case ("disc", "annulus", "square"); none for any other run.
+  std::optional<std::string> paper_case;
 };
 
 }  // namespace analysis

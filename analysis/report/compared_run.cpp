@@ -27,11 +27,20 @@ Eigen::Vector3d contact_point(const ParticleSet& first, const Eigen::Vector3d& i
 ComparedRun load_compared_run(const std::string& path, const ReadOptions& read,
                               std::optional<double> initial_speed, const AnalysisOptions& options) {
   const auto loaded = load_snapshot(path, read, initial_speed, options.impact_direction);
-  ComparedRun run{std::filesystem::path(path).stem().string(), analyze_loaded(loaded, options), {}, 0, {}};
-  const auto paper = paper_case_for(run.name);
+  ComparedRun run{
+      std::filesystem::path(path).stem().string(), analyze_loaded(loaded, options), {}, 0, {}, {}};
+  if (loaded.provenance.paper_case) run.paper = paper_case_named(*loaded.provenance.paper_case);
+  const auto& paper = run.paper;
   ReadOptions at = read;
   at.frame.reset();
-  if (paper) {
+  const double last = paper ? read_particles(path, ReadOptions{}).time : 0.0;
+  if (paper && paper->primary_fracture_time > last) {
+    at.time.reset();
+    run.cracks_when = fmt::format(
+        "the last snapshot ({:g} ms): the run ends before {:g} ms, where the paper "
+        "describes primary fracture",
+        last * 1e3, paper->primary_fracture_time * 1e3);
+  } else if (paper) {
     at.time = paper->primary_fracture_time;
     run.cracks_when = fmt::format("the snapshot nearest {:g} ms, where the paper describes primary fracture",
                                   paper->primary_fracture_time * 1e3);

@@ -136,7 +136,7 @@ std::vector<ComparisonRow> comparison_rows(const std::vector<ComparedRun>& runs)
     ComparisonRow row{s.key, s.label, s.definition, s.unit, {}, {}};
     for (const ComparedRun& run : runs) {
       row.ours.push_back(s.ours(run.result));
-      const auto paper = paper_case_for(run.name);
+      const auto paper = run.paper;
       row.paper.push_back(paper && s.paper ? s.paper(*paper) : std::nullopt);
     }
     rows.push_back(std::move(row));

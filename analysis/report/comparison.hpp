@@ -13,16 +13,18 @@
 namespace analysis {
 
 struct ComparedRun {
-  std::string name;  ///< file stem; selects the paper case
+  std::string name;  ///< file stem, for the tables (it selects nothing)
   AnalysisResult result;
   std::optional<CrackOrientation> cracks;  ///< at cracks_time
   double cracks_time = 0;                  ///< since contact (s)
   std::string cracks_when;                 ///< why that time, for the report
+  std::optional<PaperCase> paper;          ///< the paper case the run's stored scene names (paper_case)
 };
 
 /// Loads and analyses one run for the comparison: the snapshot `read` selects, and the crack
-/// orientation at the paper's primary-fracture snapshot time for a paper case, else at the end of
-/// unloading (else the analysed snapshot). Throws InputError.
+/// orientation at the paper's primary-fracture snapshot time for a paper case (the scene's
+/// paper_case; the last snapshot if the run ends before it), else at the end of elastic unloading
+/// (else the analysed snapshot). Throws InputError.
 ComparedRun load_compared_run(const std::string& path, const ReadOptions& read,
                               std::optional<double> initial_speed, const AnalysisOptions& options);
 

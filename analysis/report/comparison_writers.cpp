@@ -1,6 +1,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -31,7 +33,9 @@ const char* unit_name(Unit u) {
 
 std::ofstream open(const fs::path& p) {
   std::ofstream out(p);
-  if (!out) throw std::runtime_error("cannot write " + p.string());
+  if (!out)
+    throw std::filesystem::filesystem_error("cannot write", p,
+                                            std::error_code(errno, std::generic_category()));
   return out;
 }
 
@@ -44,6 +48,7 @@ void write_md(std::ostream& o, const std::vector<ComparedRun>& runs, const std::
       << " (t = " << format::num(r.result.time * 1e3) << " ms), " << r.result.particle_count << " particles";
     if (!p.version.empty()) o << ", " << p.version;
     if (p.seed) o << ", seed " << *p.seed;
+    if (!p.flaw_mode.empty()) o << ", flaw mode " << p.flaw_mode;
     o << "; debris at damage >= " << format::num(r.result.labels.damage_threshold) << ", link "
       << format::num(r.result.labels.link_length * 1e3)
       << " mm, fragments of >= " << r.result.options.min_fragment_particles << " particles\n";
@@ -52,7 +57,7 @@ void write_md(std::ostream& o, const std::vector<ComparedRun>& runs, const std::
   std::string rule = "|---|";
   std::vector<bool> paper_col(runs.size());
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    paper_col[k] = paper_case_for(runs[k].name).has_value();
+    paper_col[k] = runs[k].paper.has_value();
     o << " " << runs[k].name << " |" << (paper_col[k] ? " paper |" : "");
     rule += paper_col[k] ? "---|---|" : "---|";
   }
@@ -75,7 +80,7 @@ void write_md(std::ostream& o, const std::vector<ComparedRun>& runs, const std::
        "computed under the definition stated above, without forcing agreement.\n\n";
   bool any = false;
   for (const auto& r : runs)
-    if (const auto c = paper_case_for(r.name)) {
+    if (const auto c = r.paper) {
       if (!any)
         o << "## What the paper observed\n\n| case | fracture planes | fragment motion | debris | our "
              "direction index |\n|---|---|---|---|---|\n";
@@ -95,7 +100,7 @@ void write_csv(std::ostream& o, const std::vector<ComparedRun>& runs,
     return v ? fmt::format("{:.10g}", *v) : std::string();
   };
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const auto c = paper_case_for(runs[k].name);
+    const auto c = runs[k].paper;
     for (const auto& row : rows)
       o << runs[k].name << "," << (c ? c->name : "") << "," << row.key << "," << unit_name(row.unit) << ","
         << num(row.ours[k]) << "," << num(row.paper[k]) << "\n";
@@ -119,7 +124,7 @@ std::string curves(const fs::path& dir, const std::string& file, const std::vect
     s.y = *ys;
     s.colour = plot::series_colour(int(k));
     series.push_back(s);
-    const auto c = paper_case_for(runs[k].name);
+    const auto c = runs[k].paper;
     if (c && paper_level(*c) && !s.x.empty() &&
         std::find(paper_drawn.begin(), paper_drawn.end(), c->name) == paper_drawn.end()) {
       paper_drawn.push_back(c->name);

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "analysis/report/scene_facts.hpp"
+
 namespace analysis {
 namespace {
 
@@ -25,6 +27,9 @@ LoadedSnapshot load_snapshot(const std::string& path, const ReadOptions& read,
     out.provenance.scene_file = meta.scene_file;
     out.provenance.version = meta.version;
     out.provenance.seed = meta.seed;
+    const SceneFacts facts = scene_facts(meta.scene_toml);
+    out.provenance.flaw_mode = facts.flaw_mode;
+    out.provenance.paper_case = facts.paper_case;
     out.history = run_history(read_timeseries(path), path);
   }
   if (initial_speed) {

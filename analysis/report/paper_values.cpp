@@ -17,13 +17,9 @@ const std::array<PaperCase, 3> kCases{{
 
 }  // namespace
 
-std::optional<PaperCase> paper_case_for(const std::string& stem) {
-  for (const PaperCase& c : kCases) {
-    if (stem.rfind(c.name, 0) != 0) continue;
-    if (stem.size() == c.name.size()) return c;
-    const char next = stem[c.name.size()];
-    if (next == '_' || next == '-' || next == '.') return c;
-  }
+std::optional<PaperCase> paper_case_named(const std::string& name) {
+  for (const PaperCase& c : kCases)
+    if (c.name == name) return c;
   return std::nullopt;
 }
 

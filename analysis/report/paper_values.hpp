@@ -20,8 +20,8 @@ struct PaperCase {
   std::string fracture_planes, fragment_motion, debris;
 };
 
-/// The paper case a run file's stem names: "disc", "annulus" or "square", alone or followed by
-/// '_', '-' or '.' (e.g. "disc_fine"). None for any other stem.
-std::optional<PaperCase> paper_case_for(const std::string& stem);
+/// The paper case of this name: "disc", "annulus" or "square" (a scene's paper_case key); none for
+/// any other name. A run is matched by what its stored scene says, never by its file name.
+std::optional<PaperCase> paper_case_named(const std::string& name);
 
 }  // namespace analysis

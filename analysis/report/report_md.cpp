@@ -22,6 +22,9 @@ void inputs(std::ostream& o, const AnalysisResult& r) {
   if (!p.scene_file.empty()) o << "| scene | `" << p.scene_file << "` |\n";
   if (!p.version.empty()) o << "| written by | " << p.version << " |\n";
   if (p.seed) o << "| seed | " << *p.seed << " |\n";
+  if (!p.flaw_mode.empty())
+    o << "| flaw mode | " << p.flaw_mode
+      << (p.flaw_mode == "weibull" ? " (the seed draws the flaws)" : " (the seed changes nothing)") << " |\n";
   o << "\n";
 }
 
@@ -80,12 +83,25 @@ void results(std::ostream& o, const AnalysisResult& r) {
 void distribution(std::ostream& o, const AnalysisResult& r) {
   const auto& s = r.rock;
   o << "## Size distribution\n\n";
-  o << "- Power law N(>= m) ~ m^-b over counted fragment masses: b = "
-    << (s.power_law ? num(s.power_law->exponent) + " (R^2 " + num(s.power_law->r2, 3) + ")" : "n/a") << ".\n";
-  o << "- Rosin-Rammler F(d) = 1 - exp(-(d/d0)^n) on the cumulative mass distribution: "
+  if (std::size_t(s.fragment_count) < kMinFragmentsForFit) {
+    o << "- No fits: " << s.fragment_count
+      << (s.fragment_count == 1 ? " counted fragment" : " counted fragments") << ", fewer than the "
+      << kMinFragmentsForFit
+      << " a fit needs (with fewer, a two-parameter fit's exponent is as uncertain as its value).\n\n";
+    return;
+  }
+  o << "- Power law N(>= m) ~ m^-b over the " << s.fragment_count << " counted fragments' masses: b = "
+    << (s.power_law ? num(s.power_law->exponent) + " (R^2 " + num(s.power_law->r2, 3) + ", " +
+                          std::to_string(s.power_law->n) + " distinct masses)"
+                    : "n/a")
+    << ".\n";
+  o << "- Rosin-Rammler F(d) = 1 - exp(-(d/d0)^n) on the cumulative mass distribution of the "
+    << s.fragment_count << " counted fragments: "
     << (s.rosin_rammler
             ? "n = " + num(s.rosin_rammler->shape) + ", d0 = " + num(s.rosin_rammler->scale * 1e3) +
-                  " mm (R^2 " + num(s.rosin_rammler->r2, 3) + ")"
+                  " mm (R^2 " + num(s.rosin_rammler->r2, 3) + ", fitted on " +
+                  std::to_string(s.rosin_rammler->n) + " points with 0 < F < 1, d = " +
+                  num(s.rosin_rammler->x_min * 1e3) + " to " + num(s.rosin_rammler->x_max * 1e3) + " mm)"
             : "n/a")
     << ".\n\n";
 }

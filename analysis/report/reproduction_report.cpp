@@ -3,7 +3,9 @@
 // standing text per quantity (they say what a difference would come from, not that it is small).
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -90,7 +92,9 @@ const std::map<std::string, std::string>& reasons() {
 std::ofstream open(const fs::path& p) {
   if (p.has_parent_path()) fs::create_directories(p.parent_path());
   std::ofstream out(p);
-  if (!out) throw std::runtime_error("cannot write " + p.string());
+  if (!out)
+    throw std::filesystem::filesystem_error("cannot write", p,
+                                            std::error_code(errno, std::generic_category()));
   return out;
 }
 
@@ -125,6 +129,7 @@ void write_reproduction_report(const std::vector<ComparedRun>& runs, const fs::p
       << " particles, analysed at t = " << format::num(r.result.time * 1e3, 3) << " ms";
     if (!p.version.empty()) o << ", " << p.version;
     if (p.seed) o << ", seed " << *p.seed;
+    if (!p.flaw_mode.empty()) o << ", flaw mode " << p.flaw_mode;
     o << "\n";
   }
 
@@ -172,7 +177,7 @@ void write_reproduction_report(const std::vector<ComparedRun>& runs, const fs::p
   for (const auto& r : runs) {
     if (!r.cracks) continue;
     const auto& c = *r.cracks;
-    const auto paper = paper_case_for(r.name);
+    const auto paper = r.paper;
     o << "| " << r.name << " | " << format::num(r.cracks_time * 1e3, 3) << " ms | "
       << format::percent(c.cracked_mass_fraction) << " | " << format::num(c.axis_angle_deg, 3) << " deg | "
       << format::num(c.elongation, 2) << " | " << format::num(c.median_angle_deg, 3) << " deg |";
@@ -190,7 +195,7 @@ void write_reproduction_report(const std::vector<ComparedRun>& runs, const fs::p
        "mean fragment speed | fastest debris | the paper: motion | the paper: debris |\n"
        "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : runs) {
-    const auto paper = paper_case_for(r.name);
+    const auto paper = r.paper;
     const auto& k = r.result.rock;
     o << "| " << r.name << " | " << k.fragment_count << " | "
       << format::percent(k.largest_fragment_mass_fraction) << " | " << format::percent(k.debris_mass_fraction)

@@ -30,6 +30,8 @@ json size_distribution(const RockSummary& s) {
   json j = {{"power_law_exponent", nullptr},  {"power_law_prefactor", nullptr},
             {"power_law_r2", nullptr},        {"rosin_rammler_shape", nullptr},
             {"rosin_rammler_scale", nullptr}, {"rosin_rammler_r2", nullptr}};
+  j["fit_fragment_count"] = s.fragment_count;
+  j["fit_min_fragments"] = kMinFragmentsForFit;
   if (s.power_law) {
     j["power_law_exponent"] = value(s.power_law->exponent);
     j["power_law_prefactor"] = value(s.power_law->prefactor);
@@ -44,6 +46,9 @@ json size_distribution(const RockSummary& s) {
                     {"counts", s.size_histogram.counts},
                     {"mass", s.size_histogram.weights}};
   j["cumulative"] = {{"size", s.cumulative.size}, {"passing", s.cumulative.passing}};
+  j["cumulative_with_debris"] = {{"size", s.cumulative_with_debris.size},
+                                 {"passing", s.cumulative_with_debris.passing},
+                                 {"debris_class_size", s.debris_class_size}};
   return j;
 }
 
@@ -82,7 +87,9 @@ json summary_json(const AnalysisResult& r) {
                 {"particle_count", r.particle_count},
                 {"scene_file", r.provenance.scene_file},
                 {"version", r.provenance.version},
-                {"seed", r.provenance.seed ? json(*r.provenance.seed) : json(nullptr)}};
+                {"seed", r.provenance.seed ? json(*r.provenance.seed) : json(nullptr)},
+                {"flaw_mode", r.provenance.flaw_mode.empty() ? json(nullptr) : json(r.provenance.flaw_mode)},
+                {"paper_case", r.provenance.paper_case ? json(*r.provenance.paper_case) : json(nullptr)}};
   j["thresholds"] = thresholds(r);
   j["fragment_count"] = s.fragment_count;
   j["fragment_count_all"] = s.fragment_count_all;

@@ -1,5 +1,7 @@
 #include "analysis/report/write_analysis.hpp"
 
+#include <cerrno>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -13,7 +15,9 @@ namespace {
 
 std::ofstream open(const std::filesystem::path& path) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  if (!out)
+    throw std::filesystem::filesystem_error("cannot write", path,
+                                            std::error_code(errno, std::generic_category()));
   return out;
 }
 

@@ -42,7 +42,7 @@ std::optional<PowerLawFit> fit_cumulative_power_law(const std::vector<double>& v
   if (lx.size() < 3) return std::nullopt;
   const auto line = fit_line(lx, ly);
   if (!line) return std::nullopt;
-  return PowerLawFit{-line->slope, std::exp(line->intercept), line->r2, line->n};
+  return PowerLawFit{-line->slope, std::exp(line->intercept), line->r2, line->n, v.back(), v.front()};
 }
 
 std::optional<RosinRammlerFit> fit_rosin_rammler(const std::vector<double>& size,
@@ -57,7 +57,9 @@ std::optional<RosinRammlerFit> fit_rosin_rammler(const std::vector<double>& size
   if (lx.size() < 2) return std::nullopt;
   const auto line = fit_line(lx, ly);
   if (!line || !(line->slope > 0.0)) return std::nullopt;
-  return RosinRammlerFit{line->slope, std::exp(-line->intercept / line->slope), line->r2, line->n};
+  const auto [lo, hi] = std::minmax_element(lx.begin(), lx.end());
+  return RosinRammlerFit{
+      line->slope, std::exp(-line->intercept / line->slope), line->r2, line->n, std::exp(*lo), std::exp(*hi)};
 }
 
 }  // namespace analysis

@@ -1,6 +1,7 @@
 #include "analysis/statistics/rock_summary.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace analysis {
@@ -77,8 +78,28 @@ RockSummary summarize_rock(const ParticleSet& p, const FragmentLabels& labels,
   for (const Fragment* f : counted) sizes.push_back(f->equivalent_diameter), masses.push_back(f->mass);
   s.size_histogram = log_histogram(sizes, masses, options.size_bins_per_decade);
   s.cumulative = cumulative_mass(counted);
-  s.power_law = fit_cumulative_power_law(masses);
-  s.rosin_rammler = fit_rosin_rammler(s.cumulative.size, s.cumulative.passing);
+  if (counted.size() >= kMinFragmentsForFit) {
+    s.power_law = fit_cumulative_power_law(masses);
+    s.rosin_rammler = fit_rosin_rammler(s.cumulative.size, s.cumulative.passing);
+  }
+  // Everything, the debris as one class of single particles.
+  std::vector<std::pair<double, double>> classes;  // (size, mass)
+  for (const Fragment& f : fragments) classes.emplace_back(f.equivalent_diameter, f.mass);
+  if (debris > 0.0) {
+    const double dx = labels.spacing, pi = 3.14159265358979323846;
+    s.debris_class_size = p.dim == 3 ? std::cbrt(6.0 * dx * dx * dx / pi) : std::sqrt(4.0 * dx * dx / pi);
+    classes.emplace_back(s.debris_class_size, debris);
+  }
+  std::sort(classes.begin(), classes.end());
+  double run = 0.0;
+  for (const auto& [size, mass] : classes) {
+    run += mass;
+    if (!s.cumulative_with_debris.size.empty() && s.cumulative_with_debris.size.back() == size)
+      s.cumulative_with_debris.passing.back() = run / s.total_mass;
+    else
+      s.cumulative_with_debris.size.push_back(size),
+          s.cumulative_with_debris.passing.push_back(run / s.total_mass);
+  }
   return s;
 }
 

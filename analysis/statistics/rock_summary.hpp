@@ -15,6 +15,12 @@ namespace analysis {
 /// has no resolved shape and behaves like debris.
 inline constexpr std::size_t kDefaultMinFragmentParticles = 2;
 
+/// Fits of the size distribution need at least this many counted fragments; with fewer none is
+/// made (the report says why). A two-parameter least-squares fit to a handful of points has an
+/// exponent whose uncertainty is of the order of the exponent itself (the cumulative points are not
+/// independent either), and a smaller rock breaking into a few pieces has no distribution to speak of.
+inline constexpr std::size_t kMinFragmentsForFit = 10;
+
 struct RockOptions {
   std::size_t min_fragment_particles = kDefaultMinFragmentParticles;
   Eigen::Vector3d impact_direction{0.0, -1.0, 0.0};
@@ -43,9 +49,15 @@ struct RockSummary {
   std::optional<double> mean_fragment_speed;  ///< mass-weighted over counted fragments (m/s)
   std::optional<double> max_debris_speed;     ///< m/s
   CumulativeMass cumulative;
-  Histogram size_histogram;              ///< counted fragments by equivalent diameter (m), weights = mass
-  std::optional<PowerLawFit> power_law;  ///< N(>= m) of counted fragment masses
-  std::optional<RosinRammlerFit> rosin_rammler;  ///< on `cumulative`
+  /// The passing curve comminution uses: all the material, fragments below the size cut at their
+  /// own sizes and the debris as the finest class, at one particle's equivalent diameter
+  /// (debris_class_size); fractions of the total mass.
+  CumulativeMass cumulative_with_debris;
+  double debris_class_size = 0.0;  ///< m; 0 when there is no debris
+  Histogram size_histogram;        ///< counted fragments by equivalent diameter (m), weights = mass
+  std::optional<PowerLawFit>
+      power_law;  ///< N(>= m) of counted fragment masses; none below kMinFragmentsForFit
+  std::optional<RosinRammlerFit> rosin_rammler;  ///< on `cumulative`; none below kMinFragmentsForFit
 };
 
 RockSummary summarize_rock(const ParticleSet& p, const FragmentLabels& labels,

@@ -10,12 +10,11 @@
 
 namespace {
 
-TEST(Comparison, PaperCasesAreRecognisedByStem) {
-  EXPECT_TRUE(analysis::paper_case_for("disc"));
-  EXPECT_TRUE(analysis::paper_case_for("annulus_fine"));
-  EXPECT_EQ(analysis::paper_case_for("square-tilt10")->name, "square");
-  EXPECT_FALSE(analysis::paper_case_for("discus"));
-  EXPECT_FALSE(analysis::paper_case_for("ellipse"));
+TEST(Comparison, PaperCasesAreNamedExactly) {
+  EXPECT_EQ(analysis::paper_case_named("disc")->name, "disc");
+  EXPECT_EQ(analysis::paper_case_named("square")->name, "square");
+  EXPECT_FALSE(analysis::paper_case_named("annulus_fine"));  // a name, not a file stem
+  EXPECT_FALSE(analysis::paper_case_named("none"));
 }
 
 TEST(Comparison, RowsHoldOursAndThePapersValues) {
@@ -25,7 +24,8 @@ TEST(Comparison, RowsHoldOursAndThePapersValues) {
   opt.reference = analysis::reference_from_speed(100.0, opt.impact_direction);
   auto r = analysis::analyze(p, opt);
   analysis::attach_history(r, {{0, 1e-4, 2e-4, 3e-4}, {10, 3, 4, 4.5}, {0, 4, 0.1, 0}, {0, 0.4, 0.6, 0.65}});
-  const std::vector<analysis::ComparedRun> runs{{"disc", r, {}, 0, {}}, {"other", r, {}, 0, {}}};
+  const std::vector<analysis::ComparedRun> runs{{"disc", r, {}, 0, {}, analysis::paper_case_named("disc")},
+                                                {"other", r, {}, 0, {}, {}}};
   const auto rows = analysis::comparison_rows(runs);
   const auto row = [&](const std::string& key) {
     for (const auto& x : rows)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "analysis/energy/kinetic_split.hpp"
 #include "analysis/energy/restitution.hpp"
 #include "analysis/fragments/measure_fragments.hpp"
@@ -41,6 +43,35 @@ TEST(RockSummary, FractionsCountsAndDirectionIndex) {
   EXPECT_EQ(s.cumulative.size.size(), 2u);
   EXPECT_REL("cumulative ends at 1", s.cumulative.passing.back(), 1.0, 1e-12);
   EXPECT_REL("mean damage", s.mean_damage, 20.0 / 131.0, 1e-12);
+}
+
+TEST(RockSummary, FitsNeedTenFragmentsAndTheDebrisIsTheFinestClass) {
+  // Two counted fragments: no power law, no Rosin-Rammler (issue 19: a fit to 9 fragments without a word).
+  const auto p = scene();
+  const auto labels = analysis::label_fragments(p);
+  const auto s = analysis::summarize_rock(p, labels, analysis::measure_fragments(p, labels));
+  EXPECT_FALSE(s.power_law);
+  EXPECT_FALSE(s.rosin_rammler);
+  // With the debris (20 particles) as the finest class at one particle's equivalent diameter, then the
+  // lone particle (the same size: one class), the 10-particle and the 100-particle fragments.
+  ASSERT_EQ(s.cumulative_with_debris.size.size(), 3u);
+  EXPECT_REL("debris class size", s.debris_class_size, std::sqrt(4.0 * 1e-6 / 3.14159265358979), 1e-9);
+  EXPECT_REL("finest", s.cumulative_with_debris.passing[0], 21.0 / 131.0, 1e-12);
+  EXPECT_REL("middle", s.cumulative_with_debris.passing[1], 31.0 / 131.0, 1e-12);
+  EXPECT_REL("all", s.cumulative_with_debris.passing[2], 1.0, 1e-12);
+
+  // Twelve separate 2x2 fragments of growing spacing: fitted, on all twelve.
+  auto q = empty_set(0.001);
+  for (int k = 0; k < 12; ++k) add_lattice(q, 2 + k, 2, 0.001, {0.01 * k * k, 0, 0}, {0, 0, 0}, 1.0);
+  const auto lq = analysis::label_fragments(q);
+  const auto t = analysis::summarize_rock(q, lq, analysis::measure_fragments(q, lq));
+  ASSERT_EQ(t.fragment_count, 12);
+  ASSERT_TRUE(t.power_law);
+  EXPECT_EQ(t.power_law->n, 12u);
+  ASSERT_TRUE(t.rosin_rammler);
+  EXPECT_EQ(t.rosin_rammler->n, 11u);  // the largest has F = 1
+  EXPECT_REL("fit from the smallest", t.rosin_rammler->x_min, t.cumulative.size.front(), 1e-12);
+  EXPECT_REL("to the last with F < 1", t.rosin_rammler->x_max, t.cumulative.size[10], 1e-12);
 }
 
 TEST(KineticSplit, TranslationRotationAndDebris) {
