@@ -2,28 +2,48 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "analysis/plot/canvas.hpp"
 
 namespace analysis::plot {
 namespace {
 
-// Labels at 1, 2, 5 x 10^k inside [lo, hi] (log10 units) along side "b" or "lv" of the viewport.
+// Page fractions: the height of one legend line, and the room under the x axis for its numbers and
+// label.
+constexpr double kLegendLine = 0.06;
+constexpr double kAxisLabelSpace = 0.115;
+
+// Labels at 1, 2, 5 x 10^k inside [lo, hi] (log10 units) along side "b" or "lv" of the viewport;
+// every integer mantissa under 0.7 decades, decades only over 2.5. With fewer than two labels in
+// range (e.g. 1.1 to 1.9 mm) the two ends are labelled instead, so every log axis reads.
 void log_labels(plstream& pls, double lo, double hi, const char* side) {
-  const bool dense = hi - lo < 2.5;  // few decades: 1-2-5, otherwise decades only
+  std::vector<double> mantissas{1.0};
+  if (hi - lo < 0.7)
+    mantissas = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  else if (hi - lo < 2.5)
+    mantissas = {1, 2, 5};
+  std::vector<std::pair<double, std::string>> labels;  // position in log10 units, text
   for (int k = int(std::floor(lo)); k <= int(std::ceil(hi)); ++k)
-    for (double m : {1.0, 2.0, 5.0}) {
-      if (!dense && m != 1.0) continue;
+    for (double m : mantissas) {
       const double v = std::log10(m) + k;
       if (v < lo - 1e-9 || v > hi + 1e-9) continue;
-      const std::string text = fmt::format("{:g}", m * std::pow(10.0, k));
-      const double at = (v - lo) / (hi - lo);
-      if (side[0] == 'b')
-        pls.mtex("b", 1.6, at, 0.5, text.c_str());
-      else
-        pls.mtex("lv", 0.6, at, 1.0, text.c_str());
+      labels.emplace_back(v, fmt::format("{:g}", m * std::pow(10.0, k)));
     }
+  if (labels.size() < 2) {
+    labels.clear();
+    for (double v : {lo, hi}) labels.emplace_back(v, fmt::format("{:.2g}", std::pow(10.0, v)));
+  }
+  for (const auto& [v, text] : labels) {
+    const double at = (v - lo) / (hi - lo);
+    if (side[0] == 'b')
+      pls.mtex("b", 1.6, at, 0.5, text.c_str());
+    else
+      pls.mtex("lv", 0.6, at, 1.0, text.c_str());
+  }
 }
 
 }  // namespace
@@ -43,22 +63,33 @@ void draw_legend(plstream& pls, const std::vector<LegendEntry>& entries, LegendP
   }
   const bool right = place == LegendPlace::kTopRight || place == LegendPlace::kBottomRight;
   const bool top = place == LegendPlace::kTopRight || place == LegendPlace::kTopLeft;
-  const PLINT position = (right ? PL_POSITION_RIGHT : PL_POSITION_LEFT) |
-                         (top ? PL_POSITION_TOP : PL_POSITION_BOTTOM) | PL_POSITION_INSIDE |
-                         PL_POSITION_VIEWPORT;
+  const bool below = place == LegendPlace::kBelow;
+  const PLINT position = below ? PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE | PL_POSITION_VIEWPORT
+                               : (right ? PL_POSITION_RIGHT : PL_POSITION_LEFT) |
+                                     (top ? PL_POSITION_TOP : PL_POSITION_BOTTOM) | PL_POSITION_INSIDE |
+                                     PL_POSITION_VIEWPORT;
   PLFLT w = 0, h = 0;
   pls.col0(kInk);
-  pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position, 0.02, 0.02, 0.08, 0, kInk, 1, 0,
-             0, n, opt.data(), 0.8, 0.9, 2.0, 0.0, text_colours.data(), text.data(), colours.data(),
-             patterns.data(), box_scales.data(), box_widths.data(), colours.data(), styles.data(),
-             widths.data(), colours.data(), symbol_scales.data(), numbers.data(), symbols.data());
+  // Below: under the x-axis numbers and label (kAxisLabelSpace of the page; PLplot's offset is in
+  // units of the viewport's height).
+  PLFLT vx0 = 0, vx1 = 1, vy0 = 0, vy1 = 1;
+  pls.gvpd(vx0, vx1, vy0, vy1);
+  const double y_offset = below ? kAxisLabelSpace / std::max(0.1, double(vy1 - vy0)) : 0.02;
+  pls.legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position, below ? 0.0 : 0.02, y_offset,
+             0.08, 0, kInk, 1, 0, 0, n, opt.data(), 0.8, 0.9, 2.0, 0.0, text_colours.data(), text.data(),
+             colours.data(), patterns.data(), box_scales.data(), box_widths.data(), colours.data(),
+             styles.data(), widths.data(), colours.data(), symbol_scales.data(), numbers.data(),
+             symbols.data());
   pls.lsty(1);
 }
 
 LegendPlace emptiest_corner(const std::vector<std::vector<PLFLT>>& xs,
                             const std::vector<std::vector<PLFLT>>& ys, double x0, double x1, double y0,
-                            double y1, std::size_t entries) {
-  const double w = 0.45, h = std::min(0.9, 0.06 + 0.075 * double(entries));  // legend box, window fractions
+                            double y1, std::size_t entries, bool or_below, std::size_t longest) {
+  // The legend box in window fractions: a line sample and about 0.0105 of the width a character
+  // (the default font on a 1000-pixel page).
+  const double w = std::clamp(0.13 + 0.0105 * double(longest), 0.45, 1.0);
+  const double h = std::min(0.9, 0.06 + 0.075 * double(entries));
   const LegendPlace corners[] = {LegendPlace::kTopRight, LegendPlace::kTopLeft, LegendPlace::kBottomRight,
                                  LegendPlace::kBottomLeft};
   LegendPlace best = LegendPlace::kTopRight;
@@ -74,12 +105,14 @@ LegendPlace emptiest_corner(const std::vector<std::vector<PLFLT>>& xs,
       }
     if (n < fewest) fewest = n, best = c;
   }
-  return best;
+  return or_below && fewest > 0 ? LegendPlace::kBelow : best;
 }
 
-void draw_axes(plstream& pls, double x0, double x1, double y0, double y1, const AxesStyle& s) {
+void draw_axes(plstream& pls, double x0, double x1, double y0, double y1, const AxesStyle& s,
+               std::size_t legend_below) {
   pls.adv(0);
-  pls.vpor(0.11, 0.95, 0.12, 0.91);
+  pls.vpor(0.11, 0.95, 0.12 + (legend_below ? kLegendLine * double(legend_below) + kAxisLabelSpace : 0.0),
+           0.91);
   pls.wind(x0, x1, y0, y1);
   pls.col0(kInk);
   pls.width(1.0);

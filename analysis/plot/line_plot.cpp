@@ -1,5 +1,6 @@
 #include "analysis/plot/line_plot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/plot/canvas.hpp"
@@ -40,20 +41,14 @@ void plot_lines(const std::filesystem::path& png, const std::vector<Series>& ser
   }
   const auto [wx0, wx1] = axis_range(style.x_range, style.log_x, x0, x1);
   const auto [wy0, wy1] = axis_range(style.y_range, style.log_y, y0, y1);
-  auto pls = open_png(png, style.width, style.height);
-  draw_axes(*pls, wx0, wx1, wy0, wy1, style);
   std::vector<LegendEntry> legend;
   for (std::size_t k = 0; k < series.size(); ++k) {
     const int colour = series[k].colour >= 0 ? series[k].colour : series_colour(int(k));
-    pls->col0(colour);
-    pls->lsty(series[k].dashed ? 2 : 1);
-    pls->width(2.5);
-    if (xs[k].size() > 1) pls->line(int(xs[k].size()), xs[k].data(), ys[k].data());
-    if (series[k].markers && !xs[k].empty()) pls->string(int(xs[k].size()), xs[k].data(), ys[k].data(), "●");
     if (!series[k].label.empty())
       legend.push_back({series[k].label, colour, false, series[k].dashed, series[k].markers});
   }
-  pls->width(1.0);
+  std::size_t longest = 0;
+  for (const auto& e : legend) longest = std::max(longest, e.text.size());
   // Dense copies of the curves so a legend does not hide a line between two far-apart points.
   std::vector<std::vector<PLFLT>> dx(xs.size()), dy(xs.size());
   for (std::size_t k = 0; k < xs.size(); ++k)
@@ -64,7 +59,18 @@ void plot_lines(const std::filesystem::path& png, const std::vector<Series>& ser
       }
   const LegendPlace place = style.legend != LegendPlace::kAuto
                                 ? style.legend
-                                : emptiest_corner(dx, dy, wx0, wx1, wy0, wy1, legend.size());
+                                : emptiest_corner(dx, dy, wx0, wx1, wy0, wy1, legend.size(), true, longest);
+  auto pls = open_png(png, style.width, style.height);
+  draw_axes(*pls, wx0, wx1, wy0, wy1, style, place == LegendPlace::kBelow ? legend.size() : 0);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const int colour = series[k].colour >= 0 ? series[k].colour : series_colour(int(k));
+    pls->col0(colour);
+    pls->lsty(series[k].dashed ? 2 : 1);
+    pls->width(2.5);
+    if (xs[k].size() > 1) pls->line(int(xs[k].size()), xs[k].data(), ys[k].data());
+    if (series[k].markers && !xs[k].empty()) pls->string(int(xs[k].size()), xs[k].data(), ys[k].data(), "●");
+  }
+  pls->width(1.0);
   draw_legend(*pls, legend, place);
 }
 

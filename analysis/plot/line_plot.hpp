@@ -17,8 +17,10 @@ struct Series {
   int colour = -1;       ///< categorical colour index; -1: position in the list
 };
 
-/// Where the legend goes inside the plot area; kAuto picks the corner with the fewest points.
-enum class LegendPlace { kAuto, kTopRight, kBottomRight, kTopLeft, kBottomLeft };
+/// Where the legend goes: a corner inside the plot area, or below it (kBelow), where it covers no
+/// data. kAuto picks the corner with the fewest points, or below the plot when every corner has some
+/// (line plots; histograms take the emptiest corner).
+enum class LegendPlace { kAuto, kTopRight, kBottomRight, kTopLeft, kBottomLeft, kBelow };
 
 struct AxesStyle {
   std::string title = {}, x_label = {}, y_label = {};

@@ -1,6 +1,7 @@
 #include "analysis/plot/snapshot_plot.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -22,6 +23,39 @@ struct Window {
   double x0, x1, y0, y1;
 };
 
+/// See snapshot_frame: the percentile on each side and how far beyond it the frame reaches.
+constexpr double kFramePercentile = 0.005;
+constexpr double kOutlierReach = 0.5;
+
+struct Extent {
+  Window w{-1e-3, 1e-3, -1e-3, 1e-3};  // metres
+  std::size_t outside = 0;
+};
+
+Extent frame_extent(const std::vector<Eigen::Vector3d>& x) {
+  Extent e;
+  if (x.empty()) return e;
+  const std::size_t n = x.size();
+  std::array<std::vector<double>, 2> v;
+  for (int a = 0; a < 2; ++a) {
+    v[a].reserve(n);
+    for (const auto& p : x) v[a].push_back(p[a]);
+    std::sort(v[a].begin(), v[a].end());
+  }
+  const auto at = [&](int a, double q) { return v[a][std::size_t(q * double(n - 1) + 0.5)]; };
+  const double span = std::max(at(0, 1 - kFramePercentile) - at(0, kFramePercentile),
+                               at(1, 1 - kFramePercentile) - at(1, kFramePercentile));
+  std::array<double, 4> lim;
+  for (int a = 0; a < 2; ++a) {
+    lim[2 * a] = std::max(v[a].front(), at(a, kFramePercentile) - kOutlierReach * span);
+    lim[2 * a + 1] = std::min(v[a].back(), at(a, 1 - kFramePercentile) + kOutlierReach * span);
+  }
+  e.w = {lim[0], lim[1], lim[2], lim[3]};
+  for (const auto& p : x)
+    if (p.x() < e.w.x0 || p.x() > e.w.x1 || p.y() < e.w.y0 || p.y() > e.w.y1) ++e.outside;
+  return e;
+}
+
 double disc_radius(const std::vector<Eigen::Vector3d>& x, const SnapshotStyle& s) {
   if (s.radius > 0.0) return s.radius;
   const double d = median_nearest_neighbor_distance(x, {}, 2);
@@ -29,14 +63,8 @@ double disc_radius(const std::vector<Eigen::Vector3d>& x, const SnapshotStyle& s
 }
 
 // Equal scale on both axes, the plot area on the left leaving room for a colour bar or legend.
-Window draw_frame(plstream& pls, const std::vector<Eigen::Vector3d>& x, double r, const SnapshotStyle& s,
-                  double right_edge) {
-  Window w{INFINITY, -INFINITY, INFINITY, -INFINITY};
-  for (const auto& p : x) {
-    w.x0 = std::min(w.x0, p.x()), w.x1 = std::max(w.x1, p.x());
-    w.y0 = std::min(w.y0, p.y()), w.y1 = std::max(w.y1, p.y());
-  }
-  if (x.empty()) w = {-1e-3, 1e-3, -1e-3, 1e-3};
+Window draw_frame(plstream& pls, const Extent& e, double r, const SnapshotStyle& s, double right_edge) {
+  Window w = e.w;
   const double pad = r + 0.03 * std::max(w.x1 - w.x0, w.y1 - w.y0);
   w = {(w.x0 - pad) * s.length_scale, (w.x1 + pad) * s.length_scale, (w.y0 - pad) * s.length_scale,
        (w.y1 + pad) * s.length_scale};
@@ -46,7 +74,11 @@ Window draw_frame(plstream& pls, const std::vector<Eigen::Vector3d>& x, double r
   pls.col0(kInk);
   pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
   const std::string xl = "x (" + s.length_unit + ")", yl = "y (" + s.length_unit + ")";
-  pls.lab(xl.c_str(), yl.c_str(), s.title.c_str());
+  const std::string title = e.outside == 0
+                                ? s.title
+                                : s.title + " (" + std::to_string(e.outside) +
+                                      (e.outside == 1 ? " particle" : " particles") + " outside the frame)";
+  pls.lab(xl.c_str(), yl.c_str(), title.c_str());
   return w;
 }
 
@@ -61,12 +93,10 @@ void disc(plstream& pls, double cx, double cy, double r) {
 }
 
 // Page height that fits the data's aspect at full width, so wide scatter is not drawn small.
-int page_height(const std::vector<Eigen::Vector3d>& x, const SnapshotStyle& s, double right_edge) {
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-  for (const auto& p : x)
-    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
-  if (!(x1 > x0) || !(y1 > y0)) return s.height;
-  const double want = (right_edge - 0.12) * s.width * (y1 - y0) / (x1 - x0) / 0.82;
+int page_height(const Extent& e, const SnapshotStyle& s, double right_edge) {
+  const Window& w = e.w;
+  if (!(w.x1 > w.x0) || !(w.y1 > w.y0)) return s.height;
+  const double want = (right_edge - 0.12) * s.width * (w.y1 - w.y0) / (w.x1 - w.x0) / 0.82;
   return std::clamp(int(want) + 60, int(0.5 * s.width), s.height);
 }
 
@@ -119,13 +149,19 @@ void colour_bar(plstream& pls, const SnapshotStyle& s) {
 
 }  // namespace
 
+SnapshotFrame snapshot_frame(const std::vector<Eigen::Vector3d>& x) {
+  const Extent e = frame_extent(x);
+  return {e.w.x0, e.w.x1, e.w.y0, e.w.y1, e.outside};
+}
+
 void plot_snapshot(const std::filesystem::path& png, const std::vector<Eigen::Vector3d>& x,
                    const std::vector<double>& value, const SnapshotStyle& s) {
   if (value.size() != x.size()) throw std::invalid_argument("plot_snapshot: one value per particle");
   if (!(s.vmax > s.vmin)) throw std::invalid_argument("plot_snapshot: vmax must exceed vmin");
-  auto pls = open_png(png, s.width, page_height(x, s, 0.78));
+  const Extent e = frame_extent(x);
+  auto pls = open_png(png, s.width, page_height(e, s, 0.78));
   const double r = disc_radius(x, s);
-  const Window w = draw_frame(*pls, x, r, s, 0.78);
+  const Window w = draw_frame(*pls, e, r, s, 0.78);
   if (use_raster(*pls, w, r, s)) {
     std::vector<double> t(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -228,9 +264,10 @@ void label_legend(plstream& pls, const std::vector<int>& label) {
 void plot_snapshot_labels(const std::filesystem::path& png, const std::vector<Eigen::Vector3d>& x,
                           const std::vector<int>& label, const SnapshotStyle& s) {
   if (label.size() != x.size()) throw std::invalid_argument("plot_snapshot_labels: one label per particle");
-  auto pls = open_png(png, s.width, page_height(x, s, 0.70));
+  const Extent e = frame_extent(x);
+  auto pls = open_png(png, s.width, page_height(e, s, 0.70));
   const double r = disc_radius(x, s);
-  const Window w = draw_frame(*pls, x, r, s, 0.70);
+  const Window w = draw_frame(*pls, e, r, s, 0.70);
   if (use_raster(*pls, w, r, s))
     raster_by_label(*pls, w, x, label, s);
   else

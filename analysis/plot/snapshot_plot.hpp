@@ -20,6 +20,16 @@ struct SnapshotStyle {
   int width = 1100, height = 900;
 };
 
+/// The region a snapshot picture shows (m): every particle unless a few fly far from the rest.
+/// Per axis the frame spans the 0.5th to the 99.5th percentile, widened on each side by half the
+/// larger of the two spans, and no more than the data; particles beyond it (far-flying debris) are
+/// left out, and the picture's title says how many.
+struct SnapshotFrame {
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  std::size_t outside = 0;  ///< particles outside the frame
+};
+SnapshotFrame snapshot_frame(const std::vector<Eigen::Vector3d>& x);
+
 /// Particles coloured by `value` (same length as `x`).
 void plot_snapshot(const std::filesystem::path& png, const std::vector<Eigen::Vector3d>& x,
                    const std::vector<double>& value, const SnapshotStyle& style);

@@ -37,11 +37,26 @@ PlotFile size_histogram(const AnalysisResult& r, const fs::path& dir) {
 
 PlotFile cumulative(const AnalysisResult& r, const fs::path& dir) {
   const auto& c = r.rock.cumulative;
-  std::vector<plot::Series> s{{"fragments", scaled(c.size, kMm), c.passing, false, true}};
-  if (r.rock.rosin_rammler && !c.size.empty()) {
+  const int n = r.rock.fragment_count;
+  std::vector<plot::Series> s{
+      {fmt::format("{} counted {}, of their mass", n, n == 1 ? "fragment" : "fragments"), scaled(c.size, kMm),
+       c.passing, false, true}};
+  const auto& all = r.rock.cumulative_with_debris;
+  if (r.rock.debris_class_size > 0.0 && !all.size.empty())
+    s.push_back({fmt::format("all material, debris as the finest class (d = {:.2g} mm), of the total mass",
+                             r.rock.debris_class_size * kMm),
+                 scaled(all.size, kMm), all.passing, false, true});
+  std::string caption = "Share of the counted fragments' mass in fragments no larger than d";
+  if (s.size() > 1)
+    caption +=
+        "; and of all the material, fragments below the size cut and the debris (one class at one "
+        "particle's equivalent diameter) included";
+  if (r.rock.rosin_rammler) {
+    // Drawn over the sizes it was fitted to (0 < F < 1), not beyond.
     const auto& f = *r.rock.rosin_rammler;
-    plot::Series fit{fmt::format("Rosin-Rammler fit: n = {:.2f}, d0 = {:.1f} mm", f.shape, f.scale * kMm)};
-    const double lo = c.size.front(), hi = c.size.back();
+    plot::Series fit{fmt::format("Rosin-Rammler fit to the {} fragments: n = {:.2f}, d0 = {:.1f} mm", n,
+                                 f.shape, f.scale * kMm)};
+    const double lo = f.x_min, hi = f.x_max;
     for (int k = 0; k <= 60; ++k) {
       const double d = lo * std::pow(hi / lo, k / 60.0);
       fit.x.push_back(d * kMm);
@@ -49,13 +64,16 @@ PlotFile cumulative(const AnalysisResult& r, const fs::path& dir) {
     }
     fit.dashed = true;
     s.push_back(fit);
+  } else {
+    caption +=
+        fmt::format("; no fit: {} counted fragments, fewer than the {} a fit needs", n, kMinFragmentsForFit);
   }
   plot::AxesStyle st{"Cumulative mass distribution (" + at_time(r) + ")", "equivalent diameter d (mm)",
-                     "mass fraction of fragments with size <= d"};
+                     "mass fraction with size <= d"};
   st.log_x = true;
   st.y_range = {{0.0, 1.05}};
   plot::plot_lines(dir / "cumulative_mass.png", s, st);
-  return {"cumulative_mass.png", "Share of the counted fragments' mass in fragments no larger than d."};
+  return {"cumulative_mass.png", caption + "."};
 }
 
 PlotFile speed_distribution(const ParticleSet& p, const AnalysisResult& r, const fs::path& dir) {
