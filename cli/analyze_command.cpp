@@ -1,5 +1,6 @@
 // sphfrac analyze RUN [--time T | --frame N] [options]: fragments, statistics and plots of one
 // snapshot. Parsing only; the work is in analysis/report.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -22,6 +23,8 @@ struct AnalyzeArgs {
   analysis::AnalysisOptions options;
   std::optional<double> link_length;
   std::optional<std::string> mass_column, damage_column;
+  std::optional<double> mass;
+  std::vector<std::string> type_mass;  ///< TYPE=VALUE
   bool no_plots = false;
 };
 
@@ -37,6 +40,26 @@ ExitCode run(AnalyzeArgs& a) {
     read.time = a.time;
     read.frame = a.frame;
     read.mass_column = a.mass_column;
+    read.mass = a.mass;
+    for (const auto& tm : a.type_mass) {
+      const auto eq = tm.find('=');
+      std::size_t used_t = 0, used_m = 0;
+      int type = 0;
+      double mass = 0;
+      try {
+        type = std::stoi(tm.substr(0, eq), &used_t);
+        mass = std::stod(tm.substr(eq + 1), &used_m);
+      } catch (const std::exception&) {
+        used_t = 0;
+      }
+      if (eq == std::string::npos || used_t != eq || used_m != tm.size() - eq - 1 || !(mass > 0) ||
+          !std::isfinite(mass)) {
+        std::cerr << "sphfrac analyze: --type-mass " << tm
+                  << ": expected TYPE=VALUE, an atom type and its mass in kg (> 0), e.g. 1=2.5e-3\n";
+        return 2;
+      }
+      read.type_mass[type] = mass;
+    }
     read.damage_column = a.damage_column;
     const auto loaded = analysis::load_snapshot(a.input, read, a.initial_speed, a.options.impact_direction);
     const std::filesystem::path out =
@@ -81,6 +104,12 @@ void register_analyze(CLI::App& app, ExitCode& code) {
   cmd->add_option(
       "--mass-column", args->mass_column,
       "CSV/LAMMPS column holding the mass (default: mass; a LAMMPS peri dump's mass is the density)");
+  cmd->add_option("--mass", args->mass,
+                  "mass of every particle (kg) when the CSV/LAMMPS file has no mass column")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option(
+      "--type-mass", args->type_mass,
+      "LAMMPS without a mass column: TYPE=VALUE, the mass (kg) of each atom of that type (repeatable)");
   cmd->add_option("--damage-column", args->damage_column,
                   "CSV/LAMMPS column holding the damage (default: damage, else c_damage)");
   cmd->add_option("--damage-threshold", o.link.damage_threshold,

@@ -531,12 +531,18 @@ void read_row(const std::vector<std::string>& f, const RowLayout& L, const std::
   p.v.emplace_back(d(L.vx), d(L.vy), L.vz ? d(*L.vz) : 0.0);
   if (L.mass) {
     p.mass.push_back(d(*L.mass));
+  } else if (opt.mass) {  // no mass column: one mass for all (--mass)
+    p.mass.push_back(*opt.mass);
   } else {  // LAMMPS without a mass column: mass by atom type
     const std::int64_t t = field_int(f, *L.type, names, file, where);
     const bool fits = t >= std::numeric_limits<int>::min() && t <= std::numeric_limits<int>::max();
     const auto it = fits ? opt.type_mass.find(static_cast<int>(t)) : opt.type_mass.end();
     if (it == opt.type_mass.end())
-      throw InputError(file, where, fmt::format("atom type {} has no mass in ReadOptions::type_mass", t));
+      throw InputError(
+          file, where,
+          fmt::format("atom type {} has no mass: the file has no mass column; give --type-mass {}=VALUE "
+                      "(kg) for it, or --mass VALUE for every atom",
+                      t, t));
     p.mass.push_back(it->second);
   }
   p.damage.push_back(L.damage ? d(*L.damage) : 0.0);
@@ -555,8 +561,7 @@ std::optional<std::size_t> damage_column(const Columns& c, const ReadOptions& op
   if (!opt.damage_column) return c.find({"damage", "c_damage"});
   const std::string name = lower(*opt.damage_column);
   if (auto it = c.index.find(name); it != c.index.end()) return it->second;
-  throw InputError(file, where,
-                   fmt::format("damage column '{}' (ReadOptions::damage_column) not found", name));
+  throw InputError(file, where, fmt::format("damage column '{}' (--damage-column) not found", name));
 }
 
 // The mass column: the one ReadOptions::mass_column names (which must exist), else "mass".
@@ -565,7 +570,7 @@ std::optional<std::size_t> mass_column(const Columns& c, const ReadOptions& opt,
   if (!opt.mass_column) return c.find({"mass"});
   const std::string name = lower(*opt.mass_column);
   if (auto it = c.index.find(name); it != c.index.end()) return it->second;
-  throw InputError(file, where, fmt::format("mass column '{}' (ReadOptions::mass_column) not found", name));
+  throw InputError(file, where, fmt::format("mass column '{}' (--mass-column) not found", name));
 }
 
 // 2D when asked, or when every z is the same; then z and vz are set to 0 as ParticleSet expects.
@@ -600,7 +605,10 @@ ParticleSet read_csv(const std::string& file, const ReadOptions& opt) {
       L.vx = require(cols, {"vx"}, file, where);
       L.vy = require(cols, {"vy"}, file, where);
       L.mass = mass_column(cols, opt, file, where);
-      if (!L.mass) throw InputError(file, where, "missing required column 'mass'");
+      if (!L.mass && !opt.mass)
+        throw InputError(file, where,
+                         "missing required column 'mass'; give --mass VALUE (kg, every particle) or "
+                         "--mass-column NAME");
       L.z = cols.find({"z"});
       if (L.z) L.vz = require(cols, {"vz"}, file, where);
       L.damage = damage_column(cols, opt, file, where);
@@ -715,8 +723,11 @@ ParticleSet read_lammps(const std::string& file, const ReadOptions& opt) {
   L.vz = cols.find({"vz"});
   L.mass = mass_column(cols, opt, file, head);
   L.type = cols.find({"type"});
-  if (!L.mass && (!L.type || opt.type_mass.empty()))
-    throw InputError(file, head, "missing required column 'mass' (or 'type' with ReadOptions::type_mass)");
+  if (!L.mass && !opt.mass && (!L.type || opt.type_mass.empty()))
+    throw InputError(file, head,
+                     std::string("missing required column 'mass'; give --mass VALUE (kg, every atom)") +
+                         (L.type ? ", --type-mass TYPE=VALUE for each atom type" : "") +
+                         " or --mass-column NAME");
   L.damage = damage_column(cols, opt, file, head);
   L.id = cols.find({"id"});
   L.von_mises = cols.find({"von_mises", "c_von_mises"});

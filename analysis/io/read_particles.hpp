@@ -17,6 +17,7 @@ struct ReadOptions {
   std::optional<double> time;       ///< pick the snapshot nearest this time (s; sphfrac: time since contact)
   std::optional<int> frame;         ///< or this snapshot index (negative counts from the end); default: last
   std::map<int, double> type_mass;  ///< LAMMPS: mass per atom type when there is no mass column
+  std::optional<double> mass;       ///< LAMMPS/CSV: every particle's mass when there is no mass column
   std::optional<std::string> damage_column;  ///< LAMMPS/CSV: column holding damage (default damage, c_damage)
   /// LAMMPS/CSV: column holding the mass (default mass). LAMMPS atom_style peri stores the density
   /// in "mass", so a peridynamic dump carries the mass as a variable, e.g. v_mass.

@@ -148,4 +148,27 @@ TEST_F(CliGuardRails, AnalysisOutputsLandBesideTheirInputAndTimesOutsideTheRunAr
   }
 }
 
+TEST_F(CliGuardRails, ALammpsDumpWithoutMassesTakesThemFromOptionsTheErrorNames) {
+  const std::string dump =
+      write("peri.lammpstrj",
+            "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n"
+            "-0.5 0.5\nITEM: ATOMS id type x y z vx vy vz\n1 1 0.1 0.2 0 1 2 0\n"
+            "2 2 0.3 0.4 0 3 4 0\n");
+  const std::string out = (dir_ / "a").string();
+  Result r = sphfrac({"analyze", dump, "-o", out, "--no-plots"});
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "give --mass VALUE (kg, every atom), --type-mass TYPE=VALUE for each atom type"))
+      << r.output;
+  r = sphfrac({"analyze", dump, "-o", out, "--no-plots", "--type-mass", "1=2e-3"});
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "atom type 2 has no mass")) << r.output;
+  r = sphfrac({"analyze", dump, "-o", out, "--no-plots", "--type-mass", "1:2e-3"});
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_TRUE(has(r, "--type-mass 1:2e-3: expected TYPE=VALUE")) << r.output;
+  r = sphfrac({"analyze", dump, "-o", out, "--no-plots", "--type-mass", "1=2e-3", "--type-mass", "2=3e-3"});
+  EXPECT_EQ(r.code, 0) << r.output;
+  r = sphfrac({"analyze", dump, "-o", out, "--no-plots", "--mass", "2e-3"});
+  EXPECT_EQ(r.code, 0) << r.output;
+}
+
 }  // namespace

@@ -118,6 +118,23 @@ TEST_F(ReadParticlesTest, LammpsDumpReadsTheLastSnapshot) {
   expect_input_error(path, "out of range", opt);
 }
 
+TEST_F(ReadParticlesTest, OneMassForEveryParticleWhenTheFileHasNoMassColumn) {
+  ReadOptions opt;
+  opt.mass = 2.5;
+  const auto p = read_particles(write("nomass.dump", kDump), opt);
+  EXPECT_EQ(p.mass, (std::vector<double>{2.5, 2.5, 2.5}));
+  const auto c = read_particles(write("nomass.csv", "x,y,vx,vy\n0,0,0,0\n1,1,0,0\n"), opt);
+  EXPECT_EQ(c.mass, (std::vector<double>{2.5, 2.5}));
+  // The errors name the command's options, not the library's fields.
+  expect_input_error(write("nomass2.dump", kDump),
+                     "give --mass VALUE (kg, every atom), --type-mass TYPE=VALUE");
+  expect_input_error(write("nomass2.csv", "x,y,vx,vy\n0,0,0,0\n"), "give --mass VALUE");
+  ReadOptions one;
+  one.type_mass = {{1, 2.0}};
+  expect_input_error(write("type2.dump", kDump),
+                     "atom type 2 has no mass: the file has no mass column; give --type-mass 2=VALUE", one);
+}
+
 TEST_F(ReadParticlesTest, LammpsMassColumnTimeItemAndDamageColumn) {
   const std::string path = write("t.lammpstrj",
                                  "ITEM: TIME\n0.25\nITEM: TIMESTEP\n10\nITEM: NUMBER OF ATOMS\n2\n"
