@@ -51,7 +51,11 @@ void write_md(std::ostream& o, const std::vector<ComparedRun>& runs, const std::
     if (!p.flaw_mode.empty()) o << ", flaw mode " << p.flaw_mode;
     o << "; debris at damage >= " << format::num(r.result.labels.damage_threshold) << ", link "
       << format::num(r.result.labels.link_length * 1e3)
-      << " mm, fragments of >= " << r.result.options.min_fragment_particles << " particles\n";
+      << " mm, fragments of >= " << r.result.options.min_fragment_particles << " particles; "
+      << (r.paper
+              ? "the paper's " + r.paper->name + " (its scene says paper_case = \"" + r.paper->name + "\")"
+              : std::string("no paper case (its scene names none)"))
+      << "; crack rows at " << (r.cracks ? r.cracks_when : std::string("no snapshot")) << "\n";
   }
   o << "\n| quantity |";
   std::string rule = "|---|";

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "analysis/report/comparison.hpp"
 #include "analysis/report/summary_json.hpp"
@@ -51,6 +53,14 @@ TEST_F(PaperMatch, ByTheStoredSceneNeverTheFileName) {
   EXPECT_FALSE(d.paper);
   EXPECT_EQ(d.cracks_when.find("paper"), std::string::npos) << d.cracks_when;
   for (const auto& row : analysis::comparison_rows({a, d})) EXPECT_FALSE(row.paper[1]) << row.key;
+  // comparison.md says which paper case each run is, and why, and where its crack rows come from.
+  analysis::write_comparison({a, d}, dir_ / "cmp", false);
+  std::ifstream md(dir_ / "cmp" / "comparison.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("the paper's annulus (its scene says paper_case = \"annulus\")"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("no paper case (its scene names none)"), std::string::npos) << text;
+  EXPECT_NE(text.find("crack rows at the last snapshot"), std::string::npos) << text;
 }
 
 TEST_F(PaperMatch, SummaryRecordsTheFlawModeBesideTheSeed) {
