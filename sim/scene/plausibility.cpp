@@ -116,6 +116,16 @@ RunEstimate estimate_run(const Scene& scene) {
                                b.velocity[2] * b.velocity[2]);
     signal = std::max(signal, c + v);
   }
+  // Frames: the start and the end, one every output.every, one at each output.times entry. Each
+  // holds the id, position and mass of every particle and the chosen fields
+  // (sim/io/frame_builder.cpp), 8 bytes a component.
+  const auto& out = scene.output;
+  e.frames = 2 + out.times.size() +
+             (out.every > 0 ? static_cast<std::size_t>(scene.time.end / out.every + 1e-9) : std::size_t{0});
+  double components = 1 + scene.dimension + 1;  // id, position, mass
+  for (const auto& f : out.fields)
+    components += f == "velocity" || f == "acceleration" ? scene.dimension : f == "stress" ? 6 : 1;
+  e.output_bytes = static_cast<double>(e.frames) * static_cast<double>(e.particles) * components * 8;
   const double h = scene.smoothing_factor * scene.spacing;
   const double dt = std::min(scene.time.max_dt, signal > 0 ? scene.time.cfl * h / signal : scene.time.max_dt);
   e.min_steps = std::ceil(scene.time.end / dt);
@@ -126,9 +136,10 @@ std::string describe(const RunEstimate& e) {
   const std::string solved =
       e.target_count ? fmt::format(" (solved for target_count = {})", *e.target_count) : std::string();
   return fmt::format(
-      "{} particles at spacing dx = {:.6g} m{}; memory about {} ({}); at least {} steps (Courant bound)",
+      "{} particles at spacing dx = {:.6g} m{}; memory about {} ({}); at least {} steps (Courant bound); "
+      "output about {} in {} frames",
       thousands(static_cast<double>(e.particles)), e.spacing, solved, bytes_text(e.memory_bytes), e.basis,
-      thousands(e.min_steps));
+      thousands(e.min_steps), bytes_text(e.output_bytes), e.frames);
 }
 
 std::optional<double> available_memory_bytes() {

@@ -25,10 +25,12 @@ struct RunEstimate {
   double fixed_bytes = 0;            ///< the program before any particle
   double memory_bytes = 0;           ///< fixed_bytes + particles * bytes_per_particle
   double min_steps = 0;              ///< time.end over the first step's Courant bound: a lower bound
+  std::size_t frames = 0;            ///< the start, every output.every, output.times and the end
+  double output_bytes = 0;           ///< the frames' particle data (restart data adds as much while it runs)
   std::string basis;                 ///< where the per-particle figure comes from
 };
 
-/// Fills every body (as the solver will) and estimates memory and steps.
+/// Fills every body (as the solver will) and estimates memory, steps and output.
 RunEstimate estimate_run(const Scene& scene);
 
 /// One line for the user: particles, spacing (and the target_count it was solved for), memory and

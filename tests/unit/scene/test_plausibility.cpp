@@ -120,6 +120,11 @@ TEST(Plausibility, TheEstimateNamesParticlesSpacingMemoryAndSteps) {
   EXPECT_NE(line.find("(solved for target_count = 2029)"), std::string::npos) << line;
   EXPECT_NE(line.find("memory about"), std::string::npos) << line;
   EXPECT_NE(line.find("steps"), std::string::npos) << line;
+  // Frames at the start and the end only (no output.every): id, x, y, mass and the five default fields
+  // (velocity 2, density, pressure, stress 6, von Mises): 15 components of 8 bytes a particle a frame.
+  EXPECT_EQ(e.frames, 2u);
+  EXPECT_DOUBLE_EQ(e.output_bytes, 2.0 * static_cast<double>(e.particles) * 15 * 8);
+  EXPECT_NE(line.find("in 2 frames"), std::string::npos) << line;
 }
 
 TEST(Plausibility, AMemoryEstimateBeyondTheLimitIsRefusedNamingTheSpacing) {
