@@ -82,6 +82,37 @@ double body_thickness(const BodyConfig& b, int dim) {
   return 2 * shape.half_extent().head(dim).minCoeff();
 }
 
+double cells(const BodyConfig& b, int dim, double dx) { return body_area(b, dim) / std::pow(dx, dim); }
+
+// The distance along the plate normal from the plate surface to the body's outline at its lowest.
+double lowest_outline(const BodyConfig& b, int dim, const PlateConfig& plate) {
+  const Eigen::Vector3d n(plate.normal[0], plate.normal[1], plate.normal[2]);
+  const Eigen::Vector3d p(plate.point[0], plate.point[1], plate.point[2]);
+  const Eigen::Vector3d c(b.center[0], b.center[1], b.center[2]);
+  if (b.shape == "disc" || b.shape == "sphere") return n.dot(c - p) - b.radius;
+  if (b.shape == "annulus") return n.dot(c - p) - b.outer_radius;
+  double lowest = std::numeric_limits<double>::infinity();
+  if (b.shape == "polygon") {
+    const auto g = polygon_centroid(b.vertices);
+    const double a = b.rotation_deg * 3.14159265358979323846 / 180.0;
+    for (const auto& v : b.vertices) {
+      const double x = v[0] - g[0], y = v[1] - g[1];
+      const Eigen::Vector3d w(g[0] + std::cos(a) * x - std::sin(a) * y,
+                              g[1] + std::sin(a) * x + std::cos(a) * y, 0);
+      lowest = std::min(lowest, n.dot(w - p));
+    }
+    return lowest;
+  }
+  const Shape shape(b, dim);  // rectangle, box: the corners of the turned box
+  const Eigen::Vector3d h = shape.half_extent();
+  for (int k = 0; k < (dim == 3 ? 8 : 4); ++k) {
+    const Eigen::Vector3d q((k & 1 ? 1 : -1) * h[0], (k & 2 ? 1 : -1) * h[1],
+                            dim == 3 ? (k & 4 ? 1 : -1) * h[2] : 0.0);
+    lowest = std::min(lowest, n.dot(shape.to_world(shape.box_centre() + q) - p));
+  }
+  return lowest;
+}
+
 bool seed_given(const Scene& s) {
   if (s.toml_text.empty()) return false;
   try {
@@ -93,11 +124,24 @@ bool seed_given(const Scene& s) {
 
 }  // namespace
 
+bool surely_holds_particles(const BodyConfig& b, int dim, double dx) {
+  if (b.shape == "polygon") return false;
+  return cells(b, dim, dx) >= 1000 && body_thickness(b, dim) >= 2 * dx;
+}
+
 RunEstimate estimate_run(const Scene& scene) {
   RunEstimate e;
   e.spacing = scene.spacing;
   e.target_count = scene.target_count;
-  for (const auto& b : scene.bodies) e.particles += fill_body(b, scene.dimension, scene.spacing).size();
+  double count = 0;
+  for (const auto& b : scene.bodies) {
+    const double estimate = cells(b, scene.dimension, scene.spacing);
+    e.approximate |= estimate > kMaxCheckedFill;
+    count += estimate > kMaxCheckedFill
+                 ? std::round(estimate)
+                 : static_cast<double>(fill_body(b, scene.dimension, scene.spacing).size());
+  }
+  e.particles = static_cast<std::size_t>(count);
   const bool two_d = scene.dimension == 2;
   e.bytes_per_particle = two_d ? kBytesPerParticle2d : kBytesPerParticle3d;
   e.fixed_bytes = two_d ? kFixedBytes2d : kFixedBytes3d;
@@ -136,10 +180,10 @@ std::string describe(const RunEstimate& e) {
   const std::string solved =
       e.target_count ? fmt::format(" (solved for target_count = {})", *e.target_count) : std::string();
   return fmt::format(
-      "{} particles at spacing dx = {:.6g} m{}; memory about {} ({}); at least {} steps (Courant bound); "
+      "{}{} particles at spacing dx = {:.6g} m{}; memory about {} ({}); at least {} steps (Courant bound); "
       "output about {} in {} frames",
-      thousands(static_cast<double>(e.particles)), e.spacing, solved, bytes_text(e.memory_bytes), e.basis,
-      thousands(e.min_steps), bytes_text(e.output_bytes), e.frames);
+      e.approximate ? "about " : "", thousands(static_cast<double>(e.particles)), e.spacing, solved,
+      bytes_text(e.memory_bytes), e.basis, thousands(e.min_steps), bytes_text(e.output_bytes), e.frames);
 }
 
 std::optional<double> available_memory_bytes() {
@@ -172,10 +216,15 @@ void check_plate_overlap(const Scene& scene, const std::string& file) {
     const BodyConfig& b = scene.bodies[i];
     if (b.clamp_all) continue;  // held fixed: never moves into contact
     double nearest = std::numeric_limits<double>::infinity();
-    for (const auto& x : fill_body(b, scene.dimension, scene.spacing)) {
-      Eigen::Vector3d rel = x;
-      for (int d = 0; d < 3; ++d) rel[d] -= scene.plate.point[d];
-      nearest = std::min(nearest, dot(scene.plate.normal, rel));
+    if (cells(b, scene.dimension, scene.spacing) > kMaxCheckedFill) {
+      // The outer particles sit about dx/2 inside the outline (docs: lattice cells).
+      nearest = lowest_outline(b, scene.dimension, scene.plate) + r0;
+    } else {
+      for (const auto& x : fill_body(b, scene.dimension, scene.spacing)) {
+        Eigen::Vector3d rel = x;
+        for (int d = 0; d < 3; ++d) rel[d] -= scene.plate.point[d];
+        nearest = std::min(nearest, dot(scene.plate.normal, rel));
+      }
     }
     // A body whose edge just touches the plate is not overlapping it, but its edge lies only about
     // dx/2 beyond its outer particles: a ring lattice's radial spacing differs from dx by up to 5 %

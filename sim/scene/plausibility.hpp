@@ -18,7 +18,8 @@ namespace sim {
 
 /// What a run of the scene will take, from its particle count alone.
 struct RunEstimate {
-  std::size_t particles = 0;         ///< of all bodies, from the lattice fill
+  std::size_t particles = 0;         ///< of all bodies, from the lattice fill (or the area, see approximate)
+  bool approximate = false;          ///< a body too large to fill quickly counted as its area / dx^D
   double spacing = 0;                ///< dx (m)
   std::optional<long> target_count;  ///< when dx was solved for it
   double bytes_per_particle = 0;     ///< peak resident bytes a particle adds
@@ -44,6 +45,16 @@ std::optional<double> available_memory_bytes();
 /// Why the run does not fit in `limit` bytes (empty when it fits), naming the spacing.
 std::string memory_refusal(const Scene& scene, const RunEstimate& e, double limit,
                            const std::string& limit_source);
+
+/// Bodies estimated to hold more particles than this are not filled by the checks before a run (a
+/// fill of 2e7 particles takes seconds): their count is their area / dx^D, and their distance to the
+/// plate follows from their outline.
+inline constexpr double kMaxCheckedFill = 1e6;
+
+/// Whether a body of about this many particles certainly holds some: a disc, annulus, rectangle,
+/// sphere or box at least two spacings thick and of at least 1,000 cells. The loader fills other
+/// bodies to check that they hold a particle.
+bool surely_holds_particles(const BodyConfig& body, int dimension, double spacing);
 
 /// Throws SceneError (naming bodies.<i>.center, the overlap and how far to move the body) when a
 /// body starts overlapping the plate: a particle of radius dx/2 whose centre lies closer than

@@ -618,7 +618,8 @@ void check_particle_counts(const Ctx& c, const Scene& s) {
                       i, total, s.spacing, kMaxParticlesPerBody));
   }
   for (std::size_t i = 0; i < s.bodies.size(); ++i)
-    if (count_particles(s.bodies[i], c.dim, s.spacing) == 0)
+    if (!surely_holds_particles(s.bodies[i], c.dim, s.spacing) &&
+        count_particles(s.bodies[i], c.dim, s.spacing) == 0)
       c.fail(fmt::format("bodies.{}", i), s.bodies[i].name,
              fmt::format("contains no particles at spacing {} m (body smaller than the spacing)", s.spacing));
 }

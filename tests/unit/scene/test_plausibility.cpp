@@ -62,6 +62,29 @@ TEST(Plausibility, ABodyStartingInsideThePlateIsRefusedAtLoadTime) {
   EXPECT_NO_THROW(sim::parse_scene(edit(scene(), "center = [0.0, 0.05005]", "center = [0.0, 0.05]"), kFile));
 }
 
+TEST(Plausibility, LargeBodiesAreCheckedFromTheirOutlineWithoutAFill) {
+  // The disc at dx = 20 um: about 2e7 particles, more than the checks fill (a fill takes seconds).
+  const std::string fine = edit(scene(), "spacing = 0.005", "spacing = 2e-5");
+  const sim::Scene s = sim::parse_scene(fine, kFile);
+  const sim::RunEstimate e = sim::estimate_run(s);
+  EXPECT_TRUE(e.approximate);
+  EXPECT_NEAR(static_cast<double>(e.particles), 3.14159265 * 0.05 * 0.05 / 4e-10, 1);
+  EXPECT_NE(sim::describe(e).find("about 19,634,954 particles"), std::string::npos) << sim::describe(e);
+  // 20 mm into the plate, from the outline.
+  testing_support::expect_scene_error(edit(fine, "center = [0.0, 0.05005]", "center = [0.0, 0.03]"), kFile,
+                                      "bodies.0.center", "starts overlapping the plate by");
+  // A rectangle turned 45 degrees with its lowest corner 1 mm into the plate (and 5e6 particles).
+  const std::string rect =
+      edit(edit(fine, "shape = \"disc\"", "shape = \"rectangle\""), "radius = 0.05\nlattice = \"rings\"",
+           "size = [0.05, 0.05]\nrotation_deg = 45\nlattice = \"square\"");
+  const double corner = 0.025 * std::sqrt(2.0);
+  testing_support::expect_scene_error(
+      edit(rect, "center = [0.0, 0.05005]", "center = [0.0, " + std::to_string(corner - 0.001) + "]"), kFile,
+      "bodies.0.center", "starts overlapping the plate by");
+  EXPECT_NO_THROW(sim::parse_scene(
+      edit(rect, "center = [0.0, 0.05005]", "center = [0.0, " + std::to_string(corner + 1e-5) + "]"), kFile));
+}
+
 TEST(Plausibility, UnitSlipsAreWarnedAboutNamingTheKeyAndTheUnit) {
   const auto warnings = [](const std::string& text) {
     return sim::plausibility_warnings(sim::parse_scene(text, kFile));
