@@ -1,5 +1,9 @@
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <limits>
+#include <vector>
+
 #include "analysis/report/comparison.hpp"
 
 namespace analysis {
@@ -33,7 +37,10 @@ ComparedRun load_compared_run(const std::string& path, const ReadOptions& read,
   const auto& paper = run.paper;
   ReadOptions at = read;
   at.frame.reset();
-  const double last = paper ? read_particles(path, ReadOptions{}).time : 0.0;
+  // A paper case comes from a sphfrac run file's scene, so its frames' times are in the metadata.
+  const auto frames = paper ? read_run_meta(path).frames : std::vector<FrameMeta>{};
+  double last = -std::numeric_limits<double>::infinity();
+  for (const auto& f : frames) last = std::max(last, f.time_since_contact);
   if (paper && paper->primary_fracture_time > last) {
     at.time.reset();
     run.cracks_when = fmt::format(
