@@ -16,6 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kMm = 1e3, kMs = 1e3;
 constexpr int kSpeedBins = 22;  ///< 10 m/s bins on the paper's 0-220 m/s scale
+constexpr double kSpeedPercentile = 0.99;  ///< the speed axis reaches kSpeedReach times this percentile
+constexpr double kSpeedReach = 1.5;
 
 std::string at_time(const AnalysisResult& r) { return fmt::format("t = {:.3f} ms", r.time * kMs); }
 
@@ -77,25 +79,43 @@ PlotFile cumulative(const AnalysisResult& r, const fs::path& dir) {
 }
 
 PlotFile speed_distribution(const ParticleSet& p, const AnalysisResult& r, const fs::path& dir) {
+  // The axis reaches the paper's 220 m/s, or 1.5 times the 99th-percentile speed when higher: a
+  // few far-flying debris particles do not squeeze the distribution into the first bins. Faster
+  // particles are left out and counted in the title.
+  std::vector<double> speeds;
+  for (const auto& v : p.v) speeds.push_back(v.norm());
+  std::vector<double> sorted = speeds;
+  std::sort(sorted.begin(), sorted.end());
+  const double p999 =
+      sorted.empty() ? 0.0 : sorted[std::size_t(kSpeedPercentile * double(sorted.size() - 1))];
+  const double top = std::ceil(std::max(r.options.speed_colour_max, 1.2 * p999) / 10.0) * 10.0;
   std::vector<double> frag_v, frag_m, deb_v, deb_m;
-  double vmax = r.options.speed_colour_max;
+  std::size_t faster = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double v = p.v[i].norm();
-    vmax = std::max(vmax, v);
+    if (speeds[i] > top) {
+      ++faster;
+      continue;
+    }
     const bool debris = r.labels.label[i] == kDebris;
-    (debris ? deb_v : frag_v).push_back(v);
+    (debris ? deb_v : frag_v).push_back(speeds[i]);
     (debris ? deb_m : frag_m).push_back(p.mass[i] / r.rock.total_mass);
   }
-  const double top = std::ceil(vmax / 10.0) * 10.0;
   const int bins = std::max(kSpeedBins, int(top / 10.0));
   const auto hf = linear_histogram(frag_v, frag_m, 0.0, top, bins);
   const auto hd = linear_histogram(deb_v, deb_m, 0.0, top, bins);
-  plot::AxesStyle st{"Particle speeds (" + at_time(r) + ")", "speed (m/s)",
-                     "mass fraction of the rock per 10 m/s"};
+  std::string title = "Particle speeds (" + at_time(r) + ")";
+  if (faster > 0)
+    title += fmt::format(" ({} {} faster than {:g} m/s not shown)", faster,
+                         faster == 1 ? "particle" : "particles", top);
+  plot::AxesStyle st{title, "speed (m/s)", "mass fraction of the rock per 10 m/s"};
   plot::plot_histogram(dir / "speed_distribution.png",
                        {{"particles in fragments", hf.edges, hf.weights}, {"debris", hd.edges, hd.weights}},
                        st);
-  return {"speed_distribution.png", "Mass-weighted distribution of particle speeds, fragments and debris."};
+  return {"speed_distribution.png",
+          "Mass-weighted distribution of particle speeds, fragments and debris" +
+              (faster > 0 ? fmt::format(" ({} particles faster than {:g} m/s left out)", faster, top)
+                          : std::string()) +
+              "."};
 }
 
 std::vector<PlotFile> snapshots(const ParticleSet& p, const AnalysisResult& r, const fs::path& dir) {

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/report/analysis_plots.hpp"
 #include "analysis/report/analysis_result.hpp"
 #include "analysis/report/fragments_csv.hpp"
 #include "analysis/report/summary_json.hpp"
@@ -77,6 +78,28 @@ TEST(Report, WriteAnalysisWritesEveryFile) {
   const std::string text((std::istreambuf_iterator<char>(md)), {});
   EXPECT_NE(text.find("damage >= 0.99"), std::string::npos);
   EXPECT_NE(text.find("t = 0.86 ms"), std::string::npos);
+}
+
+TEST(Report, TheSpeedPlotLeavesOutAFewFarFlyingParticlesAndSaysSo) {
+  auto p = two_pieces();
+  add_lattice(p, 40, 30, 0.002, {0, 0.1, 0}, {0, 60, 0}, 1.0);
+  // 4 debris particles at 5,000 m/s among 1,322 at 0-80 m/s: the axis ends at the paper's 220 m/s.
+  for (std::size_t i = 118; i < 122; ++i) p.v[i] = {5000, 0, 0};
+  const auto r = analysis::analyze(p);
+  const auto dir = std::filesystem::temp_directory_path() / "sphfrac_report_speed_test";
+  std::filesystem::create_directories(dir);
+  std::string caption;
+  for (const auto& f : analysis::write_analysis_plots(p, r, dir))
+    if (f.file == "speed_distribution.png") caption = f.caption;
+  EXPECT_NE(caption.find("(4 particles faster than 220 m/s left out)"), std::string::npos) << caption;
+  // Without them: nothing left out.
+  const auto q = two_pieces();
+  for (const auto& f : analysis::write_analysis_plots(q, analysis::analyze(q), dir)) {
+    if (f.file == "speed_distribution.png") {
+      EXPECT_EQ(f.caption.find("left out"), std::string::npos) << f.caption;
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
