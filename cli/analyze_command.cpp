@@ -1,5 +1,6 @@
 // sphfrac analyze RUN [--time T | --frame N] [options]: fragments, statistics and plots of one
 // snapshot. Parsing only; the work is in analysis/report.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -7,6 +8,7 @@
 #include "analysis/report/load_snapshot.hpp"
 #include "analysis/report/write_analysis.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_path.hpp"
 
 namespace cli {
 namespace {
@@ -21,6 +23,8 @@ struct AnalyzeArgs {
   analysis::AnalysisOptions options;
   std::optional<double> link_length;
   std::optional<std::string> mass_column, damage_column;
+  std::optional<double> mass;
+  std::vector<std::string> type_mass;  ///< TYPE=VALUE
   bool no_plots = false;
 };
 
@@ -36,20 +40,47 @@ ExitCode run(AnalyzeArgs& a) {
     read.time = a.time;
     read.frame = a.frame;
     read.mass_column = a.mass_column;
+    read.mass = a.mass;
+    for (const auto& tm : a.type_mass) {
+      const auto eq = tm.find('=');
+      std::size_t used_t = 0, used_m = 0;
+      int type = 0;
+      double mass = 0;
+      try {
+        type = std::stoi(tm.substr(0, eq), &used_t);
+        mass = std::stod(tm.substr(eq + 1), &used_m);
+      } catch (const std::exception&) {
+        used_t = 0;
+      }
+      if (eq == std::string::npos || used_t != eq || used_m != tm.size() - eq - 1 || !(mass > 0) ||
+          !std::isfinite(mass)) {
+        std::cerr << "sphfrac analyze: --type-mass " << tm
+                  << ": expected TYPE=VALUE, an atom type and its mass in kg (> 0), e.g. 1=2.5e-3\n";
+        return 2;
+      }
+      read.type_mass[type] = mass;
+    }
     read.damage_column = a.damage_column;
     const auto loaded = analysis::load_snapshot(a.input, read, a.initial_speed, a.options.impact_direction);
+    const std::filesystem::path out =
+        a.out.empty() ? beside(a.input, "-analysis") : std::filesystem::path(a.out);
+    if (const std::string why = prepare_output_dir(out); !why.empty()) {
+      std::cerr << "sphfrac analyze: output folder " << out.string() << ": " << why << "\n";
+      return 2;
+    }
     if (!loaded.note.empty()) std::cerr << "sphfrac analyze: note: " << loaded.note << "\n";
     const auto result = analysis::analyze_loaded(loaded, a.options);
-    const std::filesystem::path out =
-        a.out.empty() ? std::filesystem::path(std::filesystem::path(a.input).stem().string() + "-analysis")
-                      : std::filesystem::path(a.out);
     analysis::write_analysis(loaded.particles, result, out, {.plots = !a.no_plots});
-    std::cout << "sphfrac analyze: " << result.rock.fragment_count << " fragments, debris "
+    const auto n = result.rock.fragment_count;
+    std::cout << "sphfrac analyze: " << n << (n == 1 ? " fragment" : " fragments") << ", debris "
               << 100.0 * result.rock.debris_mass_fraction << " % of the mass; wrote "
               << (out / "report.md").string() << "\n";
     return 0;
   } catch (const analysis::InputError& e) {
     std::cerr << "sphfrac analyze: bad input: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "sphfrac analyze: output " << e.path1().string() << ": " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphfrac analyze: error: " << e.what() << "\n";
@@ -67,11 +98,18 @@ void register_analyze(CLI::App& app, ExitCode& code) {
   auto* t = cmd->add_option("--time", args->time, "snapshot nearest this time since contact (s)");
   cmd->add_option("--frame", args->frame, "snapshot index (negative counts from the end; default: last)")
       ->excludes(t);
-  cmd->add_option("-o,--out", args->out, "output directory (default: <input stem>-analysis)");
+  cmd->add_option("-o,--out,--output", args->out,
+                  "output directory (default: <input stem>-analysis beside the input)");
   auto& o = args->options;
   cmd->add_option(
       "--mass-column", args->mass_column,
       "CSV/LAMMPS column holding the mass (default: mass; a LAMMPS peri dump's mass is the density)");
+  cmd->add_option("--mass", args->mass,
+                  "mass of every particle (kg) when the CSV/LAMMPS file has no mass column")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option(
+      "--type-mass", args->type_mass,
+      "LAMMPS without a mass column: TYPE=VALUE, the mass (kg) of each atom of that type (repeatable)");
   cmd->add_option("--damage-column", args->damage_column,
                   "CSV/LAMMPS column holding the damage (default: damage, else c_damage)");
   cmd->add_option("--damage-threshold", o.link.damage_threshold,

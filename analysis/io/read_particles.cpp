@@ -151,6 +151,20 @@ std::size_t choose_snapshot(const std::string& file, std::size_t count, const st
     if (!std::isfinite(*opt.time)) throw InputError(file, "", "requested time is not finite");
     if (times.size() != count)
       throw InputError(file, "", "snapshots carry no time; select one by frame index");
+    // A time outside the snapshots is an error, as a frame index is: the nearest snapshot of a time
+    // beyond the run would silently be its last. Allowed: up to half the widest gap between
+    // neighbouring snapshots (and a roundoff's width) past the first and the last.
+    std::vector<double> sorted = times;
+    std::sort(sorted.begin(), sorted.end());
+    double gap = 0;
+    for (std::size_t k = 1; k < count; ++k) gap = std::max(gap, sorted[k] - sorted[k - 1]);
+    const double slack =
+        0.5 * gap + 1e-9 * std::max({std::abs(sorted.front()), std::abs(sorted.back()), gap});
+    if (*opt.time < sorted.front() - slack || *opt.time > sorted.back() + slack)
+      throw InputError(
+          file, "",
+          fmt::format("time {:g} s is outside the file's snapshots, which span t = {:g} s to {:g} s",
+                      *opt.time, sorted.front(), sorted.back()));
     std::size_t best = 0;
     for (std::size_t k = 1; k < count; ++k)
       if (std::abs(times[k] - *opt.time) < std::abs(times[best] - *opt.time)) best = k;
@@ -517,12 +531,18 @@ void read_row(const std::vector<std::string>& f, const RowLayout& L, const std::
   p.v.emplace_back(d(L.vx), d(L.vy), L.vz ? d(*L.vz) : 0.0);
   if (L.mass) {
     p.mass.push_back(d(*L.mass));
+  } else if (opt.mass) {  // no mass column: one mass for all (--mass)
+    p.mass.push_back(*opt.mass);
   } else {  // LAMMPS without a mass column: mass by atom type
     const std::int64_t t = field_int(f, *L.type, names, file, where);
     const bool fits = t >= std::numeric_limits<int>::min() && t <= std::numeric_limits<int>::max();
     const auto it = fits ? opt.type_mass.find(static_cast<int>(t)) : opt.type_mass.end();
     if (it == opt.type_mass.end())
-      throw InputError(file, where, fmt::format("atom type {} has no mass in ReadOptions::type_mass", t));
+      throw InputError(
+          file, where,
+          fmt::format("atom type {} has no mass: the file has no mass column; give --type-mass {}=VALUE "
+                      "(kg) for it, or --mass VALUE for every atom",
+                      t, t));
     p.mass.push_back(it->second);
   }
   p.damage.push_back(L.damage ? d(*L.damage) : 0.0);
@@ -541,8 +561,7 @@ std::optional<std::size_t> damage_column(const Columns& c, const ReadOptions& op
   if (!opt.damage_column) return c.find({"damage", "c_damage"});
   const std::string name = lower(*opt.damage_column);
   if (auto it = c.index.find(name); it != c.index.end()) return it->second;
-  throw InputError(file, where,
-                   fmt::format("damage column '{}' (ReadOptions::damage_column) not found", name));
+  throw InputError(file, where, fmt::format("damage column '{}' (--damage-column) not found", name));
 }
 
 // The mass column: the one ReadOptions::mass_column names (which must exist), else "mass".
@@ -551,7 +570,7 @@ std::optional<std::size_t> mass_column(const Columns& c, const ReadOptions& opt,
   if (!opt.mass_column) return c.find({"mass"});
   const std::string name = lower(*opt.mass_column);
   if (auto it = c.index.find(name); it != c.index.end()) return it->second;
-  throw InputError(file, where, fmt::format("mass column '{}' (ReadOptions::mass_column) not found", name));
+  throw InputError(file, where, fmt::format("mass column '{}' (--mass-column) not found", name));
 }
 
 // 2D when asked, or when every z is the same; then z and vz are set to 0 as ParticleSet expects.
@@ -586,7 +605,10 @@ ParticleSet read_csv(const std::string& file, const ReadOptions& opt) {
       L.vx = require(cols, {"vx"}, file, where);
       L.vy = require(cols, {"vy"}, file, where);
       L.mass = mass_column(cols, opt, file, where);
-      if (!L.mass) throw InputError(file, where, "missing required column 'mass'");
+      if (!L.mass && !opt.mass)
+        throw InputError(file, where,
+                         "missing required column 'mass'; give --mass VALUE (kg, every particle) or "
+                         "--mass-column NAME");
       L.z = cols.find({"z"});
       if (L.z) L.vz = require(cols, {"vz"}, file, where);
       L.damage = damage_column(cols, opt, file, where);
@@ -701,8 +723,11 @@ ParticleSet read_lammps(const std::string& file, const ReadOptions& opt) {
   L.vz = cols.find({"vz"});
   L.mass = mass_column(cols, opt, file, head);
   L.type = cols.find({"type"});
-  if (!L.mass && (!L.type || opt.type_mass.empty()))
-    throw InputError(file, head, "missing required column 'mass' (or 'type' with ReadOptions::type_mass)");
+  if (!L.mass && !opt.mass && (!L.type || opt.type_mass.empty()))
+    throw InputError(file, head,
+                     std::string("missing required column 'mass'; give --mass VALUE (kg, every atom)") +
+                         (L.type ? ", --type-mass TYPE=VALUE for each atom type" : "") +
+                         " or --mass-column NAME");
   L.damage = damage_column(cols, opt, file, head);
   L.id = cols.find({"id"});
   L.von_mises = cols.find({"von_mises", "c_von_mises"});

@@ -16,6 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kMm = 1e3, kMs = 1e3;
 constexpr int kSpeedBins = 22;  ///< 10 m/s bins on the paper's 0-220 m/s scale
+constexpr double kSpeedPercentile = 0.99;  ///< the speed axis reaches kSpeedReach times this percentile
+constexpr double kSpeedReach = 1.5;
 
 std::string at_time(const AnalysisResult& r) { return fmt::format("t = {:.3f} ms", r.time * kMs); }
 
@@ -37,11 +39,26 @@ PlotFile size_histogram(const AnalysisResult& r, const fs::path& dir) {
 
 PlotFile cumulative(const AnalysisResult& r, const fs::path& dir) {
   const auto& c = r.rock.cumulative;
-  std::vector<plot::Series> s{{"fragments", scaled(c.size, kMm), c.passing, false, true}};
-  if (r.rock.rosin_rammler && !c.size.empty()) {
+  const int n = r.rock.fragment_count;
+  std::vector<plot::Series> s{
+      {fmt::format("{} counted {}, of their mass", n, n == 1 ? "fragment" : "fragments"), scaled(c.size, kMm),
+       c.passing, false, true}};
+  const auto& all = r.rock.cumulative_with_debris;
+  if (r.rock.debris_class_size > 0.0 && !all.size.empty())
+    s.push_back({fmt::format("all material, debris as the finest class (d = {:.2g} mm), of the total mass",
+                             r.rock.debris_class_size * kMm),
+                 scaled(all.size, kMm), all.passing, false, true});
+  std::string caption = "Share of the counted fragments' mass in fragments no larger than d";
+  if (s.size() > 1)
+    caption +=
+        "; and of all the material, fragments below the size cut and the debris (one class at one "
+        "particle's equivalent diameter) included";
+  if (r.rock.rosin_rammler) {
+    // Drawn over the sizes it was fitted to (0 < F < 1), not beyond.
     const auto& f = *r.rock.rosin_rammler;
-    plot::Series fit{fmt::format("Rosin-Rammler fit: n = {:.2f}, d0 = {:.1f} mm", f.shape, f.scale * kMm)};
-    const double lo = c.size.front(), hi = c.size.back();
+    plot::Series fit{fmt::format("Rosin-Rammler fit to the {} fragments: n = {:.2f}, d0 = {:.1f} mm", n,
+                                 f.shape, f.scale * kMm)};
+    const double lo = f.x_min, hi = f.x_max;
     for (int k = 0; k <= 60; ++k) {
       const double d = lo * std::pow(hi / lo, k / 60.0);
       fit.x.push_back(d * kMm);
@@ -49,35 +66,56 @@ PlotFile cumulative(const AnalysisResult& r, const fs::path& dir) {
     }
     fit.dashed = true;
     s.push_back(fit);
+  } else {
+    caption +=
+        fmt::format("; no fit: {} counted fragments, fewer than the {} a fit needs", n, kMinFragmentsForFit);
   }
   plot::AxesStyle st{"Cumulative mass distribution (" + at_time(r) + ")", "equivalent diameter d (mm)",
-                     "mass fraction of fragments with size <= d"};
+                     "mass fraction with size <= d"};
   st.log_x = true;
   st.y_range = {{0.0, 1.05}};
   plot::plot_lines(dir / "cumulative_mass.png", s, st);
-  return {"cumulative_mass.png", "Share of the counted fragments' mass in fragments no larger than d."};
+  return {"cumulative_mass.png", caption + "."};
 }
 
 PlotFile speed_distribution(const ParticleSet& p, const AnalysisResult& r, const fs::path& dir) {
+  // The axis reaches the paper's 220 m/s, or 1.5 times the 99th-percentile speed when higher: a
+  // few far-flying debris particles do not squeeze the distribution into the first bins. Faster
+  // particles are left out and counted in the title.
+  std::vector<double> speeds;
+  for (const auto& v : p.v) speeds.push_back(v.norm());
+  std::vector<double> sorted = speeds;
+  std::sort(sorted.begin(), sorted.end());
+  const double p999 =
+      sorted.empty() ? 0.0 : sorted[std::size_t(kSpeedPercentile * double(sorted.size() - 1))];
+  const double top = std::ceil(std::max(r.options.speed_colour_max, 1.2 * p999) / 10.0) * 10.0;
   std::vector<double> frag_v, frag_m, deb_v, deb_m;
-  double vmax = r.options.speed_colour_max;
+  std::size_t faster = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double v = p.v[i].norm();
-    vmax = std::max(vmax, v);
+    if (speeds[i] > top) {
+      ++faster;
+      continue;
+    }
     const bool debris = r.labels.label[i] == kDebris;
-    (debris ? deb_v : frag_v).push_back(v);
+    (debris ? deb_v : frag_v).push_back(speeds[i]);
     (debris ? deb_m : frag_m).push_back(p.mass[i] / r.rock.total_mass);
   }
-  const double top = std::ceil(vmax / 10.0) * 10.0;
   const int bins = std::max(kSpeedBins, int(top / 10.0));
   const auto hf = linear_histogram(frag_v, frag_m, 0.0, top, bins);
   const auto hd = linear_histogram(deb_v, deb_m, 0.0, top, bins);
-  plot::AxesStyle st{"Particle speeds (" + at_time(r) + ")", "speed (m/s)",
-                     "mass fraction of the rock per 10 m/s"};
+  std::string title = "Particle speeds (" + at_time(r) + ")";
+  if (faster > 0)
+    title += fmt::format(" ({} {} faster than {:g} m/s not shown)", faster,
+                         faster == 1 ? "particle" : "particles", top);
+  plot::AxesStyle st{title, "speed (m/s)", "mass fraction of the rock per 10 m/s"};
   plot::plot_histogram(dir / "speed_distribution.png",
                        {{"particles in fragments", hf.edges, hf.weights}, {"debris", hd.edges, hd.weights}},
                        st);
-  return {"speed_distribution.png", "Mass-weighted distribution of particle speeds, fragments and debris."};
+  return {"speed_distribution.png",
+          "Mass-weighted distribution of particle speeds, fragments and debris" +
+              (faster > 0 ? fmt::format(" ({} particles faster than {:g} m/s left out)", faster, top)
+                          : std::string()) +
+              "."};
 }
 
 std::vector<PlotFile> snapshots(const ParticleSet& p, const AnalysisResult& r, const fs::path& dir) {
