@@ -67,9 +67,13 @@ TEST_F(CliGuardRails, RunPrintsParticlesSpacingMemoryAndStepsBeforeWork) {
   EXPECT_TRUE(has(r, "(solved for target_count = 2029)")) << r.output;
   EXPECT_TRUE(has(r, "memory about")) << r.output;
   EXPECT_TRUE(has(r, "steps (Courant bound)")) << r.output;
-  // The paper's scene sets seed = 1 in threshold mode: said once.
-  EXPECT_TRUE(has(r, "note: seed = 1: changes nothing")) << r.output;
-  EXPECT_EQ(r.output.find("seed = 1"), r.output.rfind("seed = 1")) << r.output;
+  // The paper's scene is in threshold mode and sets no seed: no note.
+  EXPECT_FALSE(has(r, "changes nothing")) << r.output;
+  // A seed set in threshold mode is said to change nothing, once.
+  const Result seeded = short_run({"--set", "seed=3"});
+  ASSERT_EQ(seeded.code, 0) << seeded.output;
+  EXPECT_TRUE(has(seeded, "note: seed = 3: changes nothing")) << seeded.output;
+  EXPECT_EQ(seeded.output.find("seed = 3"), seeded.output.rfind("seed = 3")) << seeded.output;
   // The run summary calls the energy the solver lost what it is.
   EXPECT_TRUE(has(r, "energy dissipated (E_0 + W_contact - E_end)/E_0")) << r.output;
   EXPECT_FALSE(has(r, "energy drift")) << r.output;
