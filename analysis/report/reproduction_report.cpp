@@ -12,6 +12,7 @@
 
 #include "analysis/report/comparison.hpp"
 #include "analysis/report/format.hpp"
+#include "analysis/report/shape_order.hpp"
 
 namespace analysis {
 namespace {
@@ -50,11 +51,11 @@ const std::map<std::string, std::string>& reasons() {
        "and the debris speed dominates this mean: docs/damage-readings.md shows how it moves."},
       {"kinetic_lost_fraction",
        "Ours is 1 - KE(1 ms)/KE(0) for all material. The paper's 62/48/20 % may be the energy retained "
-       "rather "
-       "than lost (0.79^2 = 0.62); with either reading the order of the shapes differs from ours. In our "
-       "runs "
-       "the energy goes into elastic waves, damage and artificial viscosity at the crushed contact; the "
-       "paper's plate model (unstated) and its viscosity coefficients (unstated) move this directly."},
+       "rather than lost (0.79^2 = 0.62); the order of the shapes under both readings is given under the "
+       "table of numbers above. In our runs the energy goes into elastic waves, damage and artificial "
+       "viscosity at the "
+       "crushed contact; the paper's plate model (unstated) and its viscosity coefficients (unstated) move "
+       "this directly."},
       {"min_kinetic_ratio",
        "The minimum KE is reached when the rock is most compressed; it is low when the rock stays intact "
        "long "
@@ -152,6 +153,13 @@ void write_reproduction_report(const std::vector<ComparedRun>& runs, const fs::p
         << difference(row.ours[k], row.paper[k], row.unit) << " |";
     o << "\n";
   }
+  for (const auto& row : rows)
+    if (row.key == "kinetic_lost_fraction") {
+      std::vector<std::string> names;
+      for (const auto& r : runs) names.push_back(r.name);
+      const std::string order = kinetic_order_sentence(names, row.ours, row.paper);
+      if (!order.empty()) o << "\nKinetic energy, both readings of the paper's column: " << order << "\n";
+    }
   o << "\nDefinitions:\n\n";
   for (const auto& row : rows) {
     bool any_paper = false;
