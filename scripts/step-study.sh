@@ -1,78 +1,316 @@
 #!/usr/bin/env bash
 # A time-step limit against the answer: the paper disc at three resolutions, with one step-limit
 # setting varied (the argument):
-#   damage  damage.max_increment (the bound on d(D^(1/3)) per step) at 0.4, 0.2, 0.1 (the paper
-#           cases) and 0.05 -> docs/damage-step.md
+#   damage  damage.max_increment (the bound on d(D^(1/3)) per step) at 1.0, 0.4, 0.2, 0.1 (the
+#           reference: the limit the validation and paper tables were first measured at) and 0.05,
+#           each measured against the scatter of the answer -> docs/damage-step.md:
+#           (a) the threshold paper disc, NPERT runs whose impact speed differs in the 12th digit
+#               (100 + k 1e-9 m/s, k = 0..NPERT-1: the solver is deterministic, so this is how its
+#               round-off scatter is measured), and
+#           (b) the disc with Weibull flaws (materials.sandstone.flaws.mode = "weibull") over SEEDS.
+#           About 20-40 minutes on one core.
 #   cfl     time.cfl (the Courant number of the elastic limit and of Monaghan's viscous limit) at
-#           0.6, 0.45, 0.3 (the paper cases) and 0.15 -> docs/cfl-step.md
+#           0.6, 0.45, 0.3 (the paper cases) and 0.15, one run each -> docs/cfl-step.md
 # Steps and wall time beside every convergence quantity, so the change the step limit makes can be
-# read against the change a resolution step makes. About five minutes each on 2 cores.
+# read against the change a resolution step makes.
+# Environment: SPHFRAC (a prebuilt binary; default: build, then build/cli/sphfrac), OUT, DOC,
+# SPACINGS (comma separated, m), STEP_VALUES (the values, space separated), and for damage NPERT (default 5) and SEEDS (default
+# 1,2,3,4,5). Runs are kept in OUT and reused (converge --reuse) when the script is run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 STUDY=${1:-}
 case "$STUDY" in
   damage)
-    KEY=damage.max_increment VALUES=(0.4 0.2 0.1 0.05) PAPER=0.1
+    KEY=damage.max_increment VALUES=(1.0 0.4 0.2 0.1 0.05) REF=0.1 ENSEMBLE=1
     TITLE="The damage time-step limit against the answer"
     WHAT="the largest change of D^(1/3) a step may make" ;;
   cfl)
-    KEY=time.cfl VALUES=(0.6 0.45 0.3 0.15) PAPER=0.3
+    KEY=time.cfl VALUES=(0.6 0.45 0.3 0.15) REF=0.3 ENSEMBLE=0
     TITLE="The Courant number against the answer"
     WHAT="the Courant number of both the elastic (CFL) limit and Monaghan's viscous limit" ;;
   *)
     echo "usage: bash scripts/step-study.sh damage|cfl" >&2
     exit 2 ;;
 esac
-bash scripts/build.sh > /dev/null
-SPHFRAC=${BUILD_DIR:-build}/cli/sphfrac
+[[ -n "${STEP_VALUES:-}" ]] && read -r -a VALUES <<< "$STEP_VALUES"
+if [[ -z "${SPHFRAC:-}" ]]; then
+  bash scripts/build.sh > /dev/null
+  SPHFRAC=${BUILD_DIR:-build}/cli/sphfrac
+fi
 OUT=${OUT:-results/$STUDY-step}
 DOC=${DOC:-docs/$STUDY-step.md}
-SPACINGS=0.004,0.00283,0.002
+SPACINGS=${SPACINGS:-0.004,0.00283,0.002}
+SCENE=cases/paper/disc.toml
 mkdir -p "$OUT"
-for value in "${VALUES[@]}"; do
-  echo "$KEY = $value" >&2
-  # One thread per run: the runs are small, and threads only spin on a shared machine.
-  OMP_NUM_THREADS=1 "$SPHFRAC" converge cases/paper/disc.toml --spacings "$SPACINGS" \
-    --set "$KEY=$value" -o "$OUT/value-$value" --reuse --no-plots -q
-done
-
-# One table per spacing: a row per value, the scalar quantities of convergence.csv as columns.
-# (One seed per run, so the CSV's quoted seed list holds no comma and -F, splits it correctly.)
+# converge exits 1 when the solver stopped a run (the study reports it and goes on without it).
+# One thread per run: the runs are small, and threads only spin on a shared machine.
+converge() { OMP_NUM_THREADS=1 "$SPHFRAC" converge "$SCENE" --spacings "$SPACINGS" --reuse --no-plots -q "$@" \
+  || [[ $? -eq 1 ]]; }
 QUANTITIES="final_mean_damage fragment_count largest_fragment_mass_fraction restitution_mean_speed restitution_com peak_elastic_ratio min_kinetic_ratio"
-table() {
-  local spacing=$1
-  echo "| $KEY | steps | wall s | $(echo $QUANTITIES | sed 's/ / | /g') |"
-  echo "|---$(for q in $QUANTITIES x x; do printf '|---'; done)|"
+PAPER=$(awk -F'=' '$1 ~ /^'"${KEY#*.}"' *$/ { gsub(/ /, "", $2); print $2 }' "$SCENE")
+
+if [[ $ENSEMBLE == 0 ]]; then
   for value in "${VALUES[@]}"; do
-    awk -F, -v s="$spacing" -v inc="$value" -v qs="$QUANTITIES" '
-      NR > 1 && $2 == "scalar" && $5 + 0 == s + 0 { value[$1] = $11; steps = $8; wall = $7 }
+    echo "$KEY = $value" >&2
+    converge --set "$KEY=$value" -o "$OUT/value-$value"
+  done
+
+  # One table per spacing: a row per value, the scalar quantities of convergence.csv as columns.
+  # (One seed per run, so the CSV's quoted seed list holds no comma and -F, splits it correctly.)
+  table() {
+    local spacing=$1
+    echo "| $KEY | steps | wall s | $(echo $QUANTITIES | sed 's/ / | /g') |"
+    echo "|---$(for q in $QUANTITIES x x; do printf '|---'; done)|"
+    for value in "${VALUES[@]}"; do
+      awk -F, -v s="$spacing" -v inc="$value" -v qs="$QUANTITIES" '
+        NR > 1 && $2 == "scalar" && $5 + 0 == s + 0 { value[$1] = $11; steps = $8; wall = $7 }
+        END {
+          n = split(qs, q, " ")
+          line = sprintf("| %s | %d | %.3g |", inc, steps, wall)
+          for (k = 1; k <= n; ++k) line = line sprintf(" %.4g |", value[q[k]])
+          print line
+        }' "$OUT/value-$value/convergence.csv"
+    done
+  }
+
+  {
+    echo "# $TITLE"
+    echo
+    version=$(grep -om1 'sphfrac [0-9][^)]*)' "$OUT/value-$REF/convergence.md")
+    echo "Generated by \`bash scripts/step-study.sh $STUDY\` ($version, $(date -u +%Y-%m-%d));"
+    echo "do not edit by hand. The paper disc (\`cases/paper/disc.toml\`, threshold flaws, seed 1) at three"
+    echo "spacings, each with \`$KEY\`, $WHAT, at"
+    echo "${VALUES[*]} (the paper cases use $PAPER). Every other setting as in the scene; the quantities are"
+    echo "those of \`sphfrac converge\` (docs/convergence.md). Wall times: one thread, on a shared machine."
+    echo
+    echo "Read each column down one table (the step limit's effect) against the same column across"
+    echo "tables (the resolution's effect). The fragment count of a brittle run is chaotic: any change,"
+    echo "even in round-off, moves it by a few; a trend, not the scatter, would mean the step limit matters."
+    for spacing in ${SPACINGS//,/ }; do
+      echo
+      echo "## spacing $(awk -v s="$spacing" 'BEGIN { printf "%.3g", s * 1e3 }') mm"
+      echo
+      table "$spacing"
+    done
+  } > "$DOC"
+  echo "step-study $STUDY done: $DOC" >&2
+  exit 0
+fi
+
+# --- damage: every value measured against the scatter of the answer --------------------------------
+NPERT=${NPERT:-5}
+SEEDS=${SEEDS:-1,2,3,4,5}
+SPEED=100  # the disc's impact speed in cases/paper/disc.toml (m/s)
+speed() { awk -v k="$1" -v v="$SPEED" 'BEGIN { printf "%.9f", v + k * 1e-9 }'; }
+start=$SECONDS
+# The reference first, so that a study cut short still has it.
+order=("$REF"); for value in "${VALUES[@]}"; do [[ $value == "$REF" ]] || order+=("$value"); done
+for value in "${order[@]}"; do
+  for ((k = 0; k < NPERT; ++k)); do
+    echo "$KEY = $value, threshold, speed $(speed "$k") m/s" >&2
+    converge --set "$KEY=$value" --set "bodies.0.velocity=[0.0, -$(speed "$k")]" \
+      -o "$OUT/value-$value/threshold-p$k"
+  done
+  for seed in ${SEEDS//,/ }; do
+    echo "$KEY = $value, weibull, seed $seed" >&2
+    converge --set "$KEY=$value" --set 'materials.sandstone.flaws.mode="weibull"' --seeds "$seed" \
+      -o "$OUT/value-$value/weibull-s$seed"
+  done
+done
+elapsed=$((SECONDS - start))
+
+# Every sample: family, value, spacing, quantity, x (steps and wall time as quantities too).
+# (One seed per converge call, so the CSV's quoted seed list holds no comma and -F, splits it.)
+samples=$OUT/samples.csv
+{
+  echo "family,value,spacing,quantity,x"
+  for value in "${VALUES[@]}"; do
+    for csv in "$OUT/value-$value"/{threshold-p*,weibull-s*}/convergence.csv; do
+      [[ -f $csv ]] || continue
+      family=$(basename "$(dirname "$csv")"); family=${family%-*}
+      awk -F, -v f="$family" -v v="$value" -v qs="$QUANTITIES" '
+        BEGIN { n = split(qs, q, " "); for (k = 1; k <= n; ++k) want[q[k]] = 1 }
+        NR > 1 && $2 == "scalar" && ($1 in want) {
+          print f "," v "," $5 + 0 "," $1 "," $11
+          if (!(($5 + 0) in seen)) { seen[$5 + 0] = 1; print f "," v "," $5 + 0 ",steps," $8; print f "," v "," $5 + 0 ",wall," $7 }
+        }' "$csv"
+    done
+  done
+} > "$samples"
+
+# Statistics per family, value, spacing and quantity: n, mean, sample standard deviation (as
+# converge's seed spread), min, max.
+stats=$OUT/stats.csv
+awk -F, 'NR > 1 {
+    k = $1 "," $2 "," $3 "," $4; n[k]++; s[k] += $5; ss[k] += $5 * $5
+    if (!(k in lo) || $5 < lo[k]) lo[k] = $5; if (!(k in hi) || $5 > hi[k]) hi[k] = $5
+  }
+  END {
+    print "family,value,spacing,quantity,n,mean,sd,min,max"
+    for (k in n) {
+      m = s[k] / n[k]; v = n[k] > 1 ? (ss[k] - n[k] * m * m) / (n[k] - 1) : 0
+      printf "%s,%d,%.10g,%.10g,%.10g,%.10g\n", k, n[k], m, (v > 0 ? sqrt(v) : 0), lo[k], hi[k]
+    }
+  }' "$samples" | { read -r header; echo "$header"; sort; } > "$stats"
+
+# The rule: a value is inside the scatter of the reference for a quantity at a spacing when
+# |mean(value) - mean(reference)| <= sqrt(sd(value)^2 + sd(reference)^2), the standard deviation of
+# the difference between one run at each setting: the step limit moves the answer by no more than
+# running again (with another round-off or another seed) moves it.
+verdicts=$OUT/verdicts.csv
+awk -F, -v ref="$REF" -v qs="$QUANTITIES" '
+  BEGIN { nq = split(qs, q, " "); for (k = 1; k <= nq; ++k) want[q[k]] = 1; print "family,value,spacing,quantity,diff,combined,ratio,inside" }
+  NR > 1 && ($4 in want) { key = $1 "," $3 "," $4; if ($2 + 0 == ref + 0) { rm[key] = $6; rs[key] = $7 } else { row[NR] = $0 } }
+  END {
+    for (r in row) {
+      split(row[r], a, ","); key = a[1] "," a[3] "," a[4]
+      if (!(key in rm)) continue
+      d = a[6] - rm[key]; c = sqrt(a[7] * a[7] + rs[key] * rs[key])
+      ratio = c > 0 ? (d < 0 ? -d : d) / c : (d == 0 ? 0 : 1e99)
+      printf "%s,%s,%s,%s,%.6g,%.6g,%.4g,%s\n", a[1], a[2], a[3], a[4], d, c, ratio, (ratio <= 1 ? "yes" : "no")
+    }
+  }' "$stats" | { read -r header; echo "$header"; sort; } > "$verdicts"
+
+mm() { awk -v s="$1" 'BEGIN { printf "%.3g", s * 1e3 }'; }
+stat() { awk -F, -v f="$1" -v v="$2" -v s="$3" -v q="$4" -v what="$5" '
+  $1 == f && $2 + 0 == v + 0 && $3 + 0 == s + 0 && $4 == q {
+    if (what == "n") print $5; else if (what == "mean") print $6; else if (what == "sd") print $7 }' "$stats"; }
+
+# One table per family and spacing: a row per value; each cell mean ± sd (min-max) over the samples.
+table() {
+  local family=$1 spacing=$2
+  echo "| $KEY | runs | steps | wall s | $(echo $QUANTITIES | sed 's/ / | /g') |"
+  echo "|---$(for q in $QUANTITIES x x x; do printf '|---'; done)|"
+  for value in "${VALUES[@]}"; do
+    awk -F, -v f="$family" -v v="$value" -v s="$spacing" -v qs="$QUANTITIES" '
+      $1 == f && $2 + 0 == v + 0 && $3 + 0 == s + 0 { n[$4] = $5; m[$4] = $6; sd[$4] = $7; lo[$4] = $8; hi[$4] = $9 }
       END {
-        n = split(qs, q, " ")
-        line = sprintf("| %s | %d | %.3g |", inc, steps, wall)
-        for (k = 1; k <= n; ++k) line = line sprintf(" %.4g |", value[q[k]])
+        if (!("steps" in m)) { printf "| %s | 0 | (not run) |\n", v; exit }
+        nq = split(qs, q, " ")
+        line = sprintf("| %s | %d | %.0f | %.3g |", v, n["steps"], m["steps"], m["wall"])
+        for (k = 1; k <= nq; ++k)
+          line = line ((q[k] in m) ? sprintf(" %.4g ± %.2g (%.4g-%.4g) |", m[q[k]], sd[q[k]], lo[q[k]], hi[q[k]]) : " - |")
         print line
-      }' "$OUT/value-$value/convergence.csv"
+      }' "$stats"
+  done
+}
+
+# One verdict table per family: a row per value and spacing; each cell |difference of the means| /
+# combined spread, marked OUT above 1.
+verdict_table() {
+  local family=$1
+  echo "| $KEY | spacing (mm) | steps vs $REF | $(echo $QUANTITIES | sed 's/ / | /g') | inside |"
+  echo "|---|---|---$(for q in $QUANTITIES x; do printf '|---'; done)|"
+  for value in "${VALUES[@]}"; do
+    [[ $value == "$REF" ]] && continue
+    for spacing in ${SPACINGS//,/ }; do
+      local st rs
+      st=$(stat "$family" "$value" "$spacing" steps mean); rs=$(stat "$family" "$REF" "$spacing" steps mean)
+      [[ -n $st && -n $rs ]] || continue
+      awk -F, -v f="$family" -v v="$value" -v s="$spacing" -v qs="$QUANTITIES" -v st="$st" -v rs="$rs" -v mmv="$(mm "$spacing")" '
+        $1 == f && $2 + 0 == v + 0 && $3 + 0 == s + 0 { r[$4] = $7; in_[$4] = $8 }
+        END {
+          nq = split(qs, q, " "); all = "yes"
+          line = sprintf("| %s | %s | %+.0f %% |", v, mmv, 100 * (st / rs - 1))
+          for (k = 1; k <= nq; ++k) {
+            if (!(q[k] in r)) { line = line " - |"; all = "no"; continue }
+            cell = r[q[k]] > 1e90 ? "inf" : sprintf("%.2f", r[q[k]])
+            line = line (in_[q[k]] == "yes" ? " " cell " |" : " **" cell " OUT** |")
+            if (in_[q[k]] != "yes") all = "no"
+          }
+          print line " " all " |"
+        }' "$verdicts"
+    done
+  done
+}
+
+# Per value: inside for every quantity at every spacing, in both families?
+summary() {
+  echo "| $KEY | threshold: quantities x spacings outside | weibull: outside | steps vs $REF (threshold, mean of the 3 spacings) | wall vs $REF | verdict |"
+  echo "|---|---|---|---|---|---|"
+  for value in "${VALUES[@]}"; do
+    [[ $value == "$REF" ]] && continue
+    awk -F, -v v="$value" -v ref="$REF" -v nexp="$(($(echo ${SPACINGS//,/ } | wc -w) * $(echo $QUANTITIES | wc -w)))" '
+      FILENAME ~ /verdicts/ && FNR > 1 && $2 + 0 == v + 0 { total[$1]++; if ($8 != "yes") { out[$1]++; which[$1] = which[$1] " " $4 "@" $3 * 1e3 } }
+      FILENAME ~ /stats/ && FNR > 1 && $1 == "threshold" && ($4 == "steps" || $4 == "wall") {
+        if ($2 + 0 == v + 0) mine[$4 "," $3] = $6; else if ($2 + 0 == ref + 0) theirs[$4 "," $3] = $6 }
+      END {
+        for (k in mine) if (k in theirs) { split(k, a, ","); sum[a[1]] += mine[k] / theirs[k]; cnt[a[1]]++ }
+        ok = "inside"
+        for (f in total) if (out[f] > 0) ok = "outside"
+        if (total["threshold"] < nexp || total["weibull"] < nexp) ok = ok " (incomplete: " total["threshold"] + 0 " and " total["weibull"] + 0 " of " nexp " cells)"
+        printf "| %s | %d%s | %d%s | %+.0f %% | %+.0f %% | %s |\n", v,
+          out["threshold"], (out["threshold"] ? " (" substr(which["threshold"], 2) ")" : ""),
+          out["weibull"], (out["weibull"] ? " (" substr(which["weibull"], 2) ")" : ""),
+          (cnt["steps"] ? 100 * (sum["steps"] / cnt["steps"] - 1) : 0), (cnt["wall"] ? 100 * (sum["wall"] / cnt["wall"] - 1) : 0), ok
+      }' "$verdicts" "$stats"
   done
 }
 
 {
   echo "# $TITLE"
   echo
-  version=$(grep -om1 'sphfrac [0-9][^)]*)' "$OUT/value-$PAPER/convergence.md")
-  echo "Generated by \`bash scripts/step-study.sh $STUDY\` ($version, $(date -u +%Y-%m-%d));"
-  echo "do not edit by hand. The paper disc (\`cases/paper/disc.toml\`, threshold flaws, seed 1) at three"
-  echo "spacings, each with \`$KEY\`, $WHAT, at"
-  echo "${VALUES[*]} (the paper cases use $PAPER). Every other setting as in the scene; the quantities are"
-  echo "those of \`sphfrac converge\` (docs/convergence.md). Wall times: one thread, on a shared machine."
+  version=$(grep -om1 'sphfrac [0-9][^)]*)' "$OUT/value-$REF/threshold-p0/convergence.md")
+  echo "Generated by \`bash scripts/step-study.sh damage\` with"
+  echo "\`NPERT=$NPERT SEEDS=$SEEDS STEP_VALUES=\"${VALUES[*]}\"\` ($version, $(date -u +%Y-%m-%d));"
+  echo "do not edit by hand. Inputs:"
   echo
-  echo "Read each column down one table (the step limit's effect) against the same column across"
-  echo "tables (the resolution's effect). The fragment count of a brittle run is chaotic: any change,"
-  echo "even in round-off, moves it by a few; a trend, not the scatter, would mean the step limit matters."
-  for spacing in ${SPACINGS//,/ }; do
+  echo "- The paper disc, \`$SCENE\`, every term of the paper case on (continuity, elasticity,"
+  echo "  artificial viscosity and stress, Grady-Kipp damage, plate contact), at the spacings"
+  echo "  ${SPACINGS//,/, } m; each run with \`$KEY\` ($WHAT) set to ${VALUES[*]}."
+  echo "  The reference is $REF, the limit the validation and paper tables were measured at; the paper"
+  echo "  cases now use $PAPER."
+  echo "- **threshold** (the paper's flaw mode, seed 1): the solver is deterministic, so its round-off"
+  echo "  scatter is measured with $NPERT runs per setting whose impact speed differs in the 12th digit:"
+  echo "  $(for ((k = 0; k < NPERT; ++k)); do printf '%s ' "$(speed "$k")"; done)m/s"
+  echo "  (\`--set bodies.0.velocity=[0.0, -v]\`, a relative change of at most $((NPERT - 1))e-11)."
+  echo "- **weibull** (\`materials.sandstone.flaws.mode = \"weibull\"\`): the seed spread over seeds $SEEDS."
+  echo "- The quantities are the scalars of \`sphfrac converge\` (docs/convergence.md); each cell is"
+  echo "  mean ± sample standard deviation (min-max) over the runs. Steps and wall time are means; wall"
+  echo "  times are one thread on a shared machine (2 cores, other builds running): read them as ratios."
+  echo "  The whole matrix took ${elapsed} s of script time here (0 when every run was reused)."
+  echo
+  echo "**The rule.** A value is *inside the scatter* of the reference for one quantity at one spacing"
+  echo "when |mean(value) - mean($REF)| <= sqrt(sd(value)^2 + sd($REF)^2), the standard deviation of the"
+  echo "difference between one run at each setting: changing the limit moves the answer by no more than"
+  echo "running again (another round-off, another seed) moves it. A value qualifies when it is inside for"
+  echo "every quantity at every spacing in both families. With n runs a set, a limit that changes nothing"
+  echo "still fails one cell when its mean difference exceeds about sqrt(n) standard errors: at n = 5"
+  echo "about 3-5 % of the cells (t distribution), so a lone OUT at a ratio just above 1 among the 42"
+  echo "cells of one value is what chance alone gives; the rule is applied as stated all the same."
+  echo
+  echo "## Verdict"
+  echo
+  summary
+  echo
+  best=""
+  for value in "${VALUES[@]}"; do
+    [[ $value == "$REF" ]] && continue
+    line=$(summary | awk -F'|' -v v="$value" '$2 + 0 == v + 0 { print $7 }')
+    if [[ $line == *" inside "* && $line != *incomplete* ]]; then
+      if [[ -z $best ]] || awk -v a="$value" -v b="$best" 'BEGIN { exit !(a > b) }'; then best=$value; fi
+    fi
+  done
+  if [[ -n $best ]] && awk -v a="$best" -v b="$REF" 'BEGIN { exit !(a > b) }'; then
+    echo "The largest value inside the scatter everywhere: **$best**."
+  else
+    echo "No value above $REF is inside the scatter everywhere."
+  fi
+  echo
+  echo "Cells: |difference of the means| / combined spread (OUT above 1; inf: both spreads 0 and the means differ)."
+  for family in threshold weibull; do
     echo
-    echo "## spacing $(awk -v s="$spacing" 'BEGIN { printf "%.3g", s * 1e3 }') mm"
+    echo "### $family"
     echo
-    table "$spacing"
+    verdict_table "$family"
+  done
+  for family in threshold weibull; do
+    for spacing in ${SPACINGS//,/ }; do
+      echo
+      echo "## $family, spacing $(mm "$spacing") mm"
+      echo
+      table "$family" "$spacing"
+    done
   done
 } > "$DOC"
-echo "step-study $STUDY done: $DOC" >&2
+echo "step-study $STUDY done in ${elapsed} s: $DOC" >&2
