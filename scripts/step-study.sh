@@ -8,14 +8,14 @@
 #               (100 + k 1e-9 m/s, k = 0..NPERT-1: the solver is deterministic, so this is how its
 #               round-off scatter is measured), and
 #           (b) the disc with Weibull flaws (materials.sandstone.flaws.mode = "weibull") over SEEDS.
-#           About 20-40 minutes on one core.
+#           About 30 minutes on one core (300 runs); the reference 0.1 runs first.
 #   cfl     time.cfl (the Courant number of the elastic limit and of Monaghan's viscous limit) at
 #           0.6, 0.45, 0.3 (the paper cases) and 0.15, one run each -> docs/cfl-step.md
 # Steps and wall time beside every convergence quantity, so the change the step limit makes can be
 # read against the change a resolution step makes.
 # Environment: SPHFRAC (a prebuilt binary; default: build, then build/cli/sphfrac), OUT, DOC,
-# SPACINGS (comma separated, m), STEP_VALUES (the values, space separated), and for damage NPERT (default 5) and SEEDS (default
-# 1,2,3,4,5). Runs are kept in OUT and reused (converge --reuse) when the script is run again.
+# SPACINGS (comma separated, m), STEP_VALUES (the values, space separated), and for damage NPERT
+# (default 10) and SEEDS (default 1,...,10). Runs are kept in OUT and reused (converge --reuse) when the script is run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 STUDY=${1:-}
@@ -98,8 +98,8 @@ if [[ $ENSEMBLE == 0 ]]; then
 fi
 
 # --- damage: every value measured against the scatter of the answer --------------------------------
-NPERT=${NPERT:-5}
-SEEDS=${SEEDS:-1,2,3,4,5}
+NPERT=${NPERT:-10}
+SEEDS=${SEEDS:-1,2,3,4,5,6,7,8,9,10}
 SPEED=100  # the disc's impact speed in cases/paper/disc.toml (m/s)
 speed() { awk -v k="$1" -v v="$SPEED" 'BEGIN { printf "%.9f", v + k * 1e-9 }'; }
 start=$SECONDS
@@ -224,6 +224,33 @@ verdict_table() {
   done
 }
 
+# Context, not the rule: the threshold disc's change with the limit, |mean(value) - mean(reference)|,
+# in units of the weibull disc's seed spread (sd) at the reference, per spacing and quantity.
+context_table() {
+  echo "| $KEY | spacing (mm) | $(echo $QUANTITIES | sed 's/ / | /g') |"
+  echo "|---|---$(for q in $QUANTITIES; do printf '|---'; done)|"
+  for value in "${VALUES[@]}"; do
+    [[ $value == "$REF" ]] && continue
+    for spacing in ${SPACINGS//,/ }; do
+      awk -F, -v v="$value" -v ref="$REF" -v s="$spacing" -v qs="$QUANTITIES" -v mmv="$(mm "$spacing")" '
+        NR > 1 && $3 + 0 == s + 0 {
+          if ($1 == "threshold" && $2 + 0 == v + 0) m[$4] = $6
+          if ($1 == "threshold" && $2 + 0 == ref + 0) r[$4] = $6
+          if ($1 == "weibull" && $2 + 0 == ref + 0) w[$4] = $7
+        }
+        END {
+          if (!("steps" in m)) exit
+          nq = split(qs, q, " "); line = sprintf("| %s | %s |", v, mmv)
+          for (k = 1; k <= nq; ++k) {
+            d = m[q[k]] - r[q[k]]; d = d < 0 ? -d : d
+            line = line ((q[k] in m) && (q[k] in r) && w[q[k]] > 0 ? sprintf(" %.2f |", d / w[q[k]]) : " - |")
+          }
+          print line
+        }' "$stats"
+    done
+  done
+}
+
 # Per value: inside for every quantity at every spacing, in both families?
 summary() {
   echo "| $KEY | threshold: quantities x spacings outside | weibull: outside | steps vs $REF (threshold, mean of the 3 spacings) | wall vs $REF | verdict |"
@@ -268,16 +295,17 @@ summary() {
   echo "- The quantities are the scalars of \`sphfrac converge\` (docs/convergence.md); each cell is"
   echo "  mean ± sample standard deviation (min-max) over the runs. Steps and wall time are means; wall"
   echo "  times are one thread on a shared machine (2 cores, other builds running): read them as ratios."
-  echo "  The whole matrix took ${elapsed} s of script time here (0 when every run was reused)."
+  awk -F, 'NR > 1 && $4 == "wall" { t += $5; n++ } END { printf "  The %d runs of the matrix took %.0f s (the sum of their wall times, one thread each); this\n", n, t }' "$samples"
+  echo "  invocation of the script took ${elapsed} s (runs already made are reused)."
   echo
   echo "**The rule.** A value is *inside the scatter* of the reference for one quantity at one spacing"
   echo "when |mean(value) - mean($REF)| <= sqrt(sd(value)^2 + sd($REF)^2), the standard deviation of the"
   echo "difference between one run at each setting: changing the limit moves the answer by no more than"
   echo "running again (another round-off, another seed) moves it. A value qualifies when it is inside for"
   echo "every quantity at every spacing in both families. With n runs a set, a limit that changes nothing"
-  echo "still fails one cell when its mean difference exceeds about sqrt(n) standard errors: at n = 5"
-  echo "about 3-5 % of the cells (t distribution), so a lone OUT at a ratio just above 1 among the 42"
-  echo "cells of one value is what chance alone gives; the rule is applied as stated all the same."
+  echo "still fails a cell when its mean difference exceeds about sqrt(n) standard errors: about 3-6 % of"
+  echo "the cells at n = 5, 0.2-0.5 % at n = 10 (normal, t distribution), so a lone OUT at a ratio just"
+  echo "above 1 is what chance alone gives; the rule is applied as stated all the same."
   echo
   echo "## Verdict"
   echo
@@ -304,6 +332,14 @@ summary() {
     echo
     verdict_table "$family"
   done
+  echo
+  echo "### For scale (not the rule): the threshold disc's change against the weibull seed spread"
+  echo
+  echo "|mean(value) - mean($REF)| of the threshold disc divided by the weibull disc's seed spread (sd)"
+  echo "at $REF, same spacing and quantity: how the limit's effect on the paper case compares with the"
+  echo "scatter that the flaw population of one rock brings."
+  echo
+  context_table
   for family in threshold weibull; do
     for spacing in ${SPACINGS//,/ }; do
       echo
