@@ -8,7 +8,8 @@
 #               (100 + k 1e-9 m/s, k = 0..NPERT-1: the solver is deterministic, so this is how its
 #               round-off scatter is measured), and
 #           (b) the disc with Weibull flaws (materials.sandstone.flaws.mode = "weibull") over SEEDS.
-#           About 30 minutes on one core (300 runs); the reference 0.1 runs first.
+#           0.1000000001 is a control: the reference changed in the 10th digit.
+#           About 35 minutes on one core (360 runs); the reference 0.1 runs first.
 #   cfl     time.cfl (the Courant number of the elastic limit and of Monaghan's viscous limit) at
 #           0.6, 0.45, 0.3 (the paper cases) and 0.15, one run each -> docs/cfl-step.md
 # Steps and wall time beside every convergence quantity, so the change the step limit makes can be
@@ -21,11 +22,11 @@ cd "$(dirname "$0")/.."
 STUDY=${1:-}
 case "$STUDY" in
   damage)
-    KEY=damage.max_increment VALUES=(1.0 0.4 0.2 0.1 0.05) REF=0.1 ENSEMBLE=1
+    KEY=damage.max_increment VALUES=(1.0 0.4 0.2 0.1000000001 0.1 0.05) REF=0.1 ENSEMBLE=1 CONTROL=0.1000000001
     TITLE="The damage time-step limit against the answer"
     WHAT="the largest change of D^(1/3) a step may make" ;;
   cfl)
-    KEY=time.cfl VALUES=(0.6 0.45 0.3 0.15) REF=0.3 ENSEMBLE=0
+    KEY=time.cfl VALUES=(0.6 0.45 0.3 0.15) REF=0.3 ENSEMBLE=0 CONTROL=
     TITLE="The Courant number against the answer"
     WHAT="the Courant number of both the elastic (CFL) limit and Monaghan's viscous limit" ;;
   *)
@@ -253,7 +254,7 @@ context_table() {
 
 # Per value: inside for every quantity at every spacing, in both families?
 summary() {
-  echo "| $KEY | threshold: quantities x spacings outside | weibull: outside | steps vs $REF (threshold, mean of the 3 spacings) | wall vs $REF | verdict |"
+  echo "| $KEY | threshold: quantities x spacings outside | weibull: outside | steps vs $REF (threshold, mean of the 3 spacings) | wall vs $REF (shared machine: noisy) | verdict |"
   echo "|---|---|---|---|---|---|"
   for value in "${VALUES[@]}"; do
     [[ $value == "$REF" ]] && continue
@@ -287,6 +288,10 @@ summary() {
   echo "  ${SPACINGS//,/, } m; each run with \`$KEY\` ($WHAT) set to ${VALUES[*]}."
   echo "  The reference is $REF, the limit the validation and paper tables were measured at; the paper"
   echo "  cases now use $PAPER."
+  if [[ -n $CONTROL ]]; then
+    echo "  $CONTROL is a control, not a candidate: the reference changed in the 10th digit, which"
+    echo "  changes the sequence of steps and nothing else of substance."
+  fi
   echo "- **threshold** (the paper's flaw mode, seed 1): the solver is deterministic, so its round-off"
   echo "  scatter is measured with $NPERT runs per setting whose impact speed differs in the 12th digit:"
   echo "  $(for ((k = 0; k < NPERT; ++k)); do printf '%s ' "$(speed "$k")"; done)m/s"
@@ -307,13 +312,30 @@ summary() {
   echo "the cells at n = 5, 0.2-0.5 % at n = 10 (normal, t distribution), so a lone OUT at a ratio just"
   echo "above 1 is what chance alone gives; the rule is applied as stated all the same."
   echo
+  echo "**Reading the threshold rows.** A particle stops limiting the step only once D^(1/3) >= 1"
+  echo "(sim/terms/damage.hpp, \`finish\`). The particle that sets the step grows by the limit per step;"
+  echo "ten steps of 0.1 sum to 0.9999999999999999 or to 1 depending on round-off, so at exactly 0.1 a"
+  echo "last near-empty step is taken or not, and the step sequence branches: most likely that is where"
+  awk -F, -v ref="$REF" 'NR > 1 && $1 == "threshold" && $4 == "steps" && $2 + 0 == ref + 0 {
+      s = $3; if (!(s in lo) || $5 < lo[s]) lo[s] = $5; if (!(s in hi) || $5 > hi[s]) hi[s] = $5 }
+    END { for (s in lo) if (hi[s] - lo[s] > w) w = hi[s] - lo[s]
+          printf "the scatter of the %s rows comes from (here their step counts differ by up to %d at one\nspacing; the control, 1e-9 away, has no such spread). The runs of every other value agree to\n", ref, w }' "$samples"
+  awk -F, -v ref="$REF" 'NR > 1 && $1 == "threshold" && $2 + 0 != ref + 0 && $4 != "steps" && $4 != "wall" && $6 != 0 {
+      r = $7 / ($6 < 0 ? -$6 : $6); if (r > worst) worst = r }
+    END { printf "%.1g (the largest sd/mean here) whatever the perturbation: their round-off scatter is nearly\n", worst }' "$stats"
+  echo "0, so any value whose step sequence differs from the"
+  echo "reference's (the control included) is outside it, whether the difference is a bias or not, and"
+  echo "a trend down the rows, not the OUT marks, is what would show a bias. The control row measures"
+  echo "how far a change of the step sequence alone moves the answer; the weibull rows and the table"
+  echo "for scale put the threshold differences against the scatter of the rock's flaw population."
+  echo
   echo "## Verdict"
   echo
   summary
   echo
   best=""
   for value in "${VALUES[@]}"; do
-    [[ $value == "$REF" ]] && continue
+    [[ $value == "$REF" || $value == "$CONTROL" ]] && continue
     line=$(summary | awk -F'|' -v v="$value" '$2 + 0 == v + 0 { print $7 }')
     if [[ $line == *" inside "* && $line != *incomplete* ]]; then
       if [[ -z $best ]] || awk -v a="$value" -v b="$best" 'BEGIN { exit !(a > b) }'; then best=$value; fi
