@@ -49,6 +49,7 @@ converge() { OMP_NUM_THREADS=1 "$SPHFRAC" converge "$SCENE" --spacings "$SPACING
   || [[ $? -eq 1 ]]; }
 QUANTITIES="final_mean_damage fragment_count largest_fragment_mass_fraction restitution_mean_speed restitution_com peak_elastic_ratio min_kinetic_ratio"
 PAPER=$(awk -F'=' '$1 ~ /^'"${KEY#*.}"' *$/ { gsub(/ /, "", $2); print $2 }' "$SCENE")
+PAPER=${PAPER:-$REF}  # not set in the scene (time.cfl): the default, which is the reference
 
 if [[ $ENSEMBLE == 0 ]]; then
   for value in "${VALUES[@]}"; do
