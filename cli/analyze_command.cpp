@@ -38,6 +38,9 @@ ExitCode run(AnalyzeArgs& a) {
     read.mass_column = a.mass_column;
     read.damage_column = a.damage_column;
     const auto loaded = analysis::load_snapshot(a.input, read, a.initial_speed, a.options.impact_direction);
+    if (!loaded.provenance.run_end.empty())
+      std::cout << "sphfrac analyze: " << a.input << ": how the run ended: " << loaded.provenance.run_end
+                << "\n";
     if (!loaded.note.empty()) std::cerr << "sphfrac analyze: note: " << loaded.note << "\n";
     const auto result = analysis::analyze_loaded(loaded, a.options);
     const std::filesystem::path out =

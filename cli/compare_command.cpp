@@ -19,6 +19,7 @@ struct CompareArgs {
   analysis::AnalysisOptions options;
   bool no_plots = false;
   std::string reproduction;  ///< paper reproduction report to write, if any
+  bool allow_unfinished = false;
 };
 
 ExitCode run(const CompareArgs& a) {
@@ -28,6 +29,15 @@ ExitCode run(const CompareArgs& a) {
       analysis::ReadOptions read;
       read.time = a.time;
       runs.push_back(analysis::load_compared_run(input, read, a.initial_speed, a.options));
+      const auto& p = runs.back().result.provenance;
+      if (!p.run_end.empty())
+        std::cout << "sphfrac compare: " << input << ": how the run ended: " << p.run_end << "\n";
+      if (p.run_unfinished && !a.allow_unfinished) {
+        std::cerr << "sphfrac compare: " << input << ": the run did not complete (" << p.run_end
+                  << "); its numbers would stand beside the paper's as if it had. Finish it (sphfrac run "
+                     "--resume), or pass --allow-unfinished to compare it as it is\n";
+        return 2;
+      }
     }
     analysis::write_comparison(runs, a.out, !a.no_plots);
     if (!a.reproduction.empty()) {
@@ -71,6 +81,9 @@ void register_compare(CLI::App& app, ExitCode& code) {
                   "particles a counted fragment needs")
       ->capture_default_str();
   cmd->add_flag("--no-plots", args->no_plots, "skip the PNG curves");
+  cmd->add_flag(
+      "--allow-unfinished", args->allow_unfinished,
+      "also compare runs that did not complete (stopped, interrupted or killed); they are marked so");
   cmd->add_option("--reproduction", args->reproduction,
                   "also write the paper reproduction report to this file (e.g. docs/paper-reproduction.md)");
   cmd->callback([args, &code] { code = run(*args); });

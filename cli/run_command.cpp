@@ -42,6 +42,7 @@ struct RunArgs {
   bool quiet = false;
   std::string summary_json;
   int threads = 0;
+  bool overwrite = false;
 };
 
 void print_progress(const sim::RunProgress& p) {
@@ -80,6 +81,9 @@ void write_summary_json(const std::string& path, const sim::Scene& scene, const 
       {"limiter_steps", limiters},
       {"energy_drift", s.energy_drift},
       {"interrupted", s.interrupted},
+      {"ended", s.stopped       ? "stopped"
+                : s.interrupted ? "interrupted"
+                                : "completed"},
   };
   std::ofstream out(path);
   out << j.dump(2) << "\n";
@@ -108,6 +112,9 @@ int run_command(const RunArgs& a) {
   opt.threads = a.threads;
   install_stop_handlers();
   opt.stop_requested = [] { return g_stop_signal != 0; };
+  opt.stop_reason = [] { return std::string(g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM"); };
+  opt.overwrite_unfinished = a.overwrite;
+  opt.on_note = [](const std::string& note) { std::cerr << "sphfrac run: note: " << note << "\n"; };
   const bool tty = isatty(fileno(stderr));
   if (tty && !a.quiet) opt.on_progress = print_progress;
   try {
@@ -187,6 +194,10 @@ void register_run(CLI::App& app, ExitCode& code) {
          "Continue the run RUN.h5 from its restart data RUN.restart.h5 (same final state, bit for bit)")
       ->excludes("--set")
       ->excludes("--output");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Start the scene again even where an unfinished run left restart data (deletes it; "
+                "without this flag such a run is refused: continue it with --resume)")
+      ->excludes("--resume");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
                   "Write restart data at the start and every this many wall seconds (0: every step; "
                   "negative: only when stopped by SIGINT/SIGTERM)")

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "analysis/io/input_error.hpp"
+#include "analysis/io/read_particles.hpp"
 #include "analysis/report/snapshot_pictures.hpp"
 #include "cli/commands.hpp"
 
@@ -26,6 +27,9 @@ void register_snapshots(CLI::App& app, ExitCode& code) {
     try {
       const std::string out =
           args->out.empty() ? std::filesystem::path(args->input).stem().string() + "-snapshots" : args->out;
+      if (analysis::detect_format(args->input) == analysis::InputFormat::kSphfracHdf5)
+        std::cout << "sphfrac snapshots: " << args->input
+                  << ": how the run ended: " << analysis::read_run_end(args->input).summary() << "\n";
       const auto files = analysis::write_snapshot_pictures(args->input, out, args->options);
       std::cout << "sphfrac snapshots: wrote " << files.size() << " pictures to " << out << "\n";
       code = 0;

@@ -29,7 +29,8 @@ endforeach()
 
 # Writes valid run files (sphfrac's own writer) as seeds for fuzz_hdf5; not instrumented.
 add_executable(fuzz_make_seeds make_seeds.cpp ${PROJECT_SOURCE_DIR}/sim/io/run_writer.cpp
-                               ${PROJECT_SOURCE_DIR}/sim/io/xdmf_writer.cpp)
+                               ${PROJECT_SOURCE_DIR}/sim/io/xdmf_writer.cpp ${PROJECT_SOURCE_DIR}/sim/io/durable_file.cpp
+                               ${PROJECT_SOURCE_DIR}/sim/io/h5_file_writer.cpp)
 target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fuzz_make_seeds PRIVATE SPDLOG_FMT_EXTERNAL)
 target_link_libraries(fuzz_make_seeds PRIVATE fmt::fmt spdlog::spdlog hdf5::hdf5)

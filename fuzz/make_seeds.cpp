@@ -1,5 +1,6 @@
-// Writes seed inputs for fuzz_hdf5: small valid run files from sphfrac's own writer, so the seeds
-// follow docs/file-format.md as it is now. Usage: fuzz_make_seeds DIR
+// Writes seed inputs for fuzz_hdf5: small valid runs from sphfrac's own writer, so the seeds follow
+// docs/file-format.md as it is now. The fuzzer feeds one file at a time, so the seeds are the runs'
+// frame files (each reads on its own) and end records, flattened into DIR. Usage: fuzz_make_seeds DIR
 #include <cstdio>
 #include <filesystem>
 
@@ -17,7 +18,9 @@ int main(int argc, char** argv) {
     info.spacing = 1e-3;
     info.smoothing_length = 1.5e-3;
     info.limiter_names = {"cfl", "force"};
-    const auto path = std::filesystem::path(argv[1]) / ("run" + std::to_string(n) + ".h5");
+    const auto work = std::filesystem::path(argv[1]) / "work";
+    std::filesystem::create_directories(work);
+    const auto path = work / ("run" + std::to_string(n) + ".h5");
     sim::io::RunWriter w(path, info);
     for (int k = 0; k < 2; ++k) {
       sim::io::Frame f;
@@ -37,8 +40,17 @@ int main(int argc, char** argv) {
       w.write_frame(f);
       w.append_timeseries({{"time", f.time}, {"kinetic_energy", 1.0}, {"dt_limiter", 0.0}});
     }
-    w.close();
-    std::filesystem::remove(std::filesystem::path(path).replace_extension(".xdmf"));
+    w.append_timeseries({{"time", 3e-6}, {"kinetic_energy", 0.5}, {"dt_limiter", 1.0}});
+    w.finish({"completed", "", "", 3e-6, 3});
+    const std::string stem = "run" + std::to_string(n);
+    for (int k = 0; k < 2; ++k)
+      std::filesystem::copy_file(
+          work / (stem + ".frames") / ("00000" + std::to_string(k) + ".h5"),
+          std::filesystem::path(argv[1]) / (stem + "-frame" + std::to_string(k) + ".h5"),
+          std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::copy_file(work / (stem + ".end.h5"), std::filesystem::path(argv[1]) / (stem + "-end.h5"),
+                               std::filesystem::copy_options::overwrite_existing);
   }
+  std::filesystem::remove_all(std::filesystem::path(argv[1]) / "work");
   return 0;
 }

@@ -64,7 +64,7 @@ run_sphfrac() {
   printf 'sphfrac\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$n" "$cores" "$end" "$rep" "$(elapsed "$t0" "$t1")" \
     "$steps" "$particles" >> "$RESULTS"
   # keep the run file of the first 1-core repetition (analysed below), drop the others
-  if [[ $cores != 1 || $rep != 1 ]]; then rm -f "$OUT/$name.h5" "$OUT/$name.xdmf"; fi
+  if [[ $cores != 1 || $rep != 1 ]]; then rm -rf "$OUT/$name.h5" "$OUT/$name.frames" "$OUT/$name.end.h5" "$OUT/$name.xdmf"; fi
 }
 
 lammps_cmd() {  # the LAMMPS command line for N particles, end time, dump file

@@ -101,7 +101,7 @@ run_case() {
   read -r wall rss < <(tail -1 "$OUT/$name.time")
   jq -c --arg run "$label" --argjson rep "$rep" --argjson wall "$wall" --argjson rss "$rss" \
     '{run: $run, rep: $rep, process_wall: $wall, rss_kib: $rss} + .' "$OUT/$name.json" >> "$RUNS"
-  rm -f "$OUT/runs/$name.h5" "$OUT/runs/$name.xdmf"
+  rm -rf "$OUT/runs/$name.h5" "$OUT/runs/$name.frames" "$OUT/runs/$name.end.h5" "$OUT/runs/$name.xdmf"
 }
 
 # The whole runs: the paper disc as a user runs it (1 ms, its own output schedule), then the same

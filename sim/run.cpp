@@ -12,8 +12,11 @@
 
 #include "sim/build.hpp"
 #include "sim/build_id.hpp"  // generated at build time (sim/build_id.cmake): SPHFRAC_GIT_COMMIT
+#include "sim/io/durable_file.hpp"
 #include "sim/io/frame_builder.hpp"
 #include "sim/io/restart_file.hpp"
+#include "sim/io/run_layout.hpp"
+#include "sim/io/run_lock.hpp"
 #include "sim/io/run_writer.hpp"
 #include "sim/scene/scene_toml.hpp"
 #include "sim/terms/plate_contact.hpp"
@@ -30,8 +33,8 @@ double value_of(const io::TimeSeriesRow& row, const std::string& key) {
   return 0.0;
 }
 
-// One step; on a health stop roll back to the last good state and call `write_last` (final
-// frame, close), then rethrow or, with RunOptions::return_on_stop, record the stop and return false.
+// One step; on a health stop roll back to the last good state and call `write_last(error)` (final
+// frame, end record), then rethrow or, with RunOptions::return_on_stop, record the stop and return false.
 template <int D, class WriteLast>
 bool step_or_stop(Solver<D>& solver, StepInfo& last, RunSummary& s, const RunOptions& opt,
                   WriteLast&& write_last) {
@@ -41,7 +44,7 @@ bool step_or_stop(Solver<D>& solver, StepInfo& last, RunSummary& s, const RunOpt
   } catch (const SolverError& e) {
     try {  // the health stop is the error to report, whatever happens while saving the last state
       solver.restore_last_good();
-      write_last();
+      write_last(e);
     } catch (const std::exception& w) {
       spdlog::error("the last good state could not be written after the health stop: {}", w.what());
     }
@@ -60,6 +63,31 @@ struct LoopState {
   std::map<std::string, std::int64_t> limiter_steps;
 };
 
+// The time-series rows recorded after the last frame, kept in the restart data as
+// run.rows.<column> with the column order in run.row_columns (names one a line).
+constexpr const char* kRowPrefix = "run.rows.";
+
+void save_rows(const io::PendingRows& rows, io::RestartState& st) {
+  std::string names;
+  for (std::size_t c = 0; c < rows.columns.size(); ++c) {
+    names += rows.columns[c] + "\n";
+    st.arrays[kRowPrefix + rows.columns[c]] = rows.values[c];
+  }
+  st.strings["run.row_columns"] = names;
+}
+
+io::PendingRows load_rows(const io::RestartState& r) {
+  io::PendingRows rows;
+  const std::string& names = r.strings.at("run.row_columns");
+  for (std::size_t start = 0, end; (end = names.find('\n', start)) != std::string::npos; start = end + 1) {
+    rows.columns.push_back(names.substr(start, end - start));
+    rows.values.push_back(r.arrays.at(kRowPrefix + rows.columns.back()));
+    if (rows.values.back().size() != rows.values.front().size())
+      throw std::invalid_argument("run.rows columns differ in length");
+  }
+  return rows;
+}
+
 LoopState loop_state(const io::RestartState& r) {
   auto count = [](const std::string& key, double v) {
     if (!(v >= 0 && v <= 9.0e15) || v != std::floor(v))
@@ -77,6 +105,24 @@ LoopState loop_state(const io::RestartState& r) {
   return l;
 }
 
+std::filesystem::path run_file_of(const Scene& scene) {
+  const std::string stem =
+      scene.output.name.empty() ? std::filesystem::path(scene.source).stem().string() : scene.output.name;
+  // A file stem: anything else would put the run's files outside the output folder or into a
+  // folder of its own name.
+  const char* why = stem.empty()                                          ? "must not be empty"
+                    : stem.find_first_of("/\\") != std::string::npos      ? "contains a path separator"
+                    : stem == "." || stem.find("..") != std::string::npos ? "contains '..' or is '.'"
+                    : stem.find('\0') != std::string::npos                ? "contains a NUL byte"
+                                                                          : nullptr;
+  if (why)
+    throw SceneError(scene.source, "output.name", "\"" + stem + "\"",
+                     std::string(why) +
+                         ": it is the file stem of the run's files (RUN.h5, RUN.frames/, ...) "
+                         "inside output.dir; put folders in output.dir or -o");
+  return std::filesystem::path(scene.output.dir) / (stem + ".h5");
+}
+
 template <int D>
 RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState* resume) {
   using clock = std::chrono::steady_clock;
@@ -84,11 +130,10 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   const auto seconds_since = [](clock::time_point t0) {
     return std::chrono::duration<double>(clock::now() - t0).count();
   };
-  const std::string stem =
-      scene.output.name.empty() ? std::filesystem::path(scene.source).stem().string() : scene.output.name;
-  const std::filesystem::path h5 = std::filesystem::path(scene.output.dir) / (stem + ".h5");
+  const std::filesystem::path h5 = run_file_of(scene);
   auto solver = build_solver<D>(scene);
   LoopState loop;
+  io::PendingRows rows;
   if (resume) {
     const auto restart = io::restart_path(h5);
     if (const auto v = resume->strings.find("run.version");
@@ -101,13 +146,13 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     try {
       solver->load_state(*resume);
       loop = loop_state(*resume);
+      rows = load_rows(*resume);
     } catch (const std::exception& e) {
       throw io::RestartError(restart, std::string("does not fit the scene: ") + e.what());
     }
     if (solver->time() > scene.time.end)
       throw io::RestartError(
           restart, fmt::format("its time {} s is past the scene's end {} s", solver->time(), scene.time.end));
-    io::restore_run_file(h5);  // only now: restart data that does not fit leaves RUN.h5 as it was
   }
   solver->set_threads(opt.threads);
   const auto* plate = dynamic_cast<const PlateContact<D>*>(solver->term("plate_contact"));
@@ -120,7 +165,10 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   io::RunInfo info{
       scene.toml_text,  scene.source,           D, scene.spacing, solver->setup().kernel.h, scene.seed,
       version_string(), solver->limiter_names()};
-  io::RunWriter writer = resume ? io::RunWriter::reopen(h5) : io::RunWriter(h5, info);
+  // Only now, with the restart data checked: frames written after the checkpoint are removed.
+  io::RunWriter writer =
+      resume ? io::RunWriter::reopen(h5, static_cast<std::size_t>(loop.frames), std::move(rows))
+             : io::RunWriter(h5, info);
   const double setup_seconds = seconds_since(wall0);
 
   // Frame schedule: start, every `every`, end; `times` count from first contact when a plate is on.
@@ -159,9 +207,12 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     last_frame_time = solver->time();
     s.frame_seconds += seconds_since(t0);
   };
-  auto close_writer = [&]() {
+  // The end record: written last, so that its presence says the run's files are complete.
+  auto finish_writer = [&](io::RunEnd end) {
     const auto t0 = clock::now();
-    writer.close();
+    end.time = solver->time();
+    end.step = solver->steps();
+    writer.finish(end);
     s.frame_seconds += seconds_since(t0);
   };
   // Restart data: the solver's state and this loop's own (frames written, step statistics). A
@@ -176,7 +227,6 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
       ~AddTime() { to += std::chrono::duration<double>(clock::now() - t0).count(); }
     } timed{s.checkpoint_seconds};
     try {
-      writer.flush();  // the rows and frames so far are in the file the restart data copies
       io::RestartState st;
       solver->save_state(st);
       st.strings["run.version"] = version_string();
@@ -186,7 +236,8 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
       st.strings["run.min_dt_limiter"] = s.min_dt_limiter;
       for (const auto& [name, n] : s.limiter_steps)
         st.scalars["run.limiter_steps." + name] = static_cast<double>(n);
-      io::write_restart(h5, st);
+      save_rows(writer.pending_rows(), st);
+      io::write_restart(h5, st, scene.toml_text, scene.source);
     } catch (const io::OutputError& e) {
       spdlog::warn("restart data not written ({}); the run goes on", e.what());
     }
@@ -209,13 +260,12 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     const auto next = targets.upper_bound(solver->time() * (1 + 1e-12));
     solver->set_stop(next == targets.end() ? scene.time.end : *next);
     const auto step0 = clock::now();
-    if (!step_or_stop(*solver, last, s, opt, [&] {
+    if (!step_or_stop(*solver, last, s, opt, [&](const SolverError& e) {
           s.step_seconds += seconds_since(step0);
           if (solver->time() > last_frame_time) write_frame();  // the last good state, never the bad one
-          close_writer();
           // Resuming would meet the same failure (the run is deterministic): no restart data.
-          std::error_code ignored;
-          std::filesystem::remove(io::restart_path(h5), ignored);
+          io::remove_durably(io::restart_path(h5));
+          finish_writer({"stopped", e.check, e.what()});
         }))
       break;
     s.step_seconds += seconds_since(step0);
@@ -235,6 +285,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
       checkpoint();
       if (!row_due) write_row();
       if (!at_target) write_frame();
+      finish_writer({"interrupted", opt.stop_reason ? opt.stop_reason() : "stop requested", ""});
       s.interrupted = true;
       break;
     }
@@ -248,9 +299,10 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
                        std::chrono::duration<double>(clock::now() - wall0).count()});
     }
   }
-  if (!s.stopped) close_writer();
-  if (!s.stopped && !s.interrupted)
-    std::filesystem::remove(io::restart_path(h5));  // complete: nothing to resume
+  if (!s.stopped && !s.interrupted) {
+    io::remove_durably(io::restart_path(h5));  // complete: nothing to resume
+    finish_writer({"completed", "", ""});
+  }
   const auto final_row = solver->diagnostics(last);
   s.h5 = writer.h5_path();
   s.xdmf = writer.xdmf_path();
@@ -276,10 +328,31 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
 }  // namespace
 
 RunSummary run_scene(const Scene& scene, const RunOptions& options) {
+  const std::filesystem::path h5 = run_file_of(scene);
+  std::filesystem::create_directories(scene.output.dir);
+  const io::RunLock lock = io::RunLock::acquire(h5, options.on_note);  // before any work
+  const auto restart = io::restart_path(h5);
+  if (std::filesystem::exists(restart)) {
+    if (!options.overwrite_unfinished)
+      throw io::OutputError(
+          restart, fmt::format("it holds the restart data of an unfinished run; continue that run with "
+                               "`sphfrac run --resume {}`, or start again with --overwrite (which "
+                               "deletes it)",
+                               h5.string()));
+    io::remove_durably(restart);
+  }
+  if (options.on_note && std::filesystem::exists(h5))
+    options.on_note(
+        fmt::format("replacing the earlier run in {} (its frames, time series and index)", h5.string()));
   return scene.dimension == 3 ? run<3>(scene, options, nullptr) : run<2>(scene, options, nullptr);
 }
 
 RunSummary resume_run(const std::filesystem::path& run_h5, const RunOptions& options) {
+  if (!std::filesystem::exists(run_h5))
+    throw io::RestartError(run_h5,
+                           "the run file is missing (no such file): give the RUN.h5 that `sphfrac run` "
+                           "printed as its output");
+  const io::RunLock lock = io::RunLock::acquire(run_h5, options.on_note);  // before any work
   const io::RestartState state = io::read_restart(run_h5);
   Scene scene;
   try {

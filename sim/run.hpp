@@ -36,6 +36,14 @@ struct RunOptions {
   /// OpenMP threads of every step; 0: measured step by step between 1 and the OpenMP maximum
   /// (sim/core/thread_tuner.hpp). The result is the same either way.
   int threads = 0;
+  /// What ended the run when stop_requested said so, for the end record (e.g. "SIGTERM").
+  std::function<std::string()> stop_reason;
+  /// A new run into an output that holds an unfinished run's restart data is refused (it would
+  /// throw that work away) unless this is set.
+  bool overwrite_unfinished = false;
+  /// One-line notes for the user, told when they happen (a replaced earlier run, a lock taken
+  /// over from a process that no longer runs).
+  std::function<void(const std::string&)> on_note;
 };
 
 /// Why a run stopped early: the SolverError's fields (see sim/solver.hpp).
@@ -75,11 +83,16 @@ struct RunSummary {
   std::optional<double> resumed_from;                        ///< physical time of the checkpoint resumed from
 };
 
+/// Runs `scene` into its output (docs/file-format.md). Holds the output's lock (RUN.lock) while it
+/// runs: a second run of the same output throws io::OutputError naming the holder, before any
+/// work. Also throws io::OutputError for an output that holds an unfinished run's restart data
+/// (see RunOptions::overwrite_unfinished) and SceneError for an output.name that is not a file stem.
 RunSummary run_scene(const Scene& scene, const RunOptions& options = {});
 
-/// Continues the run whose output is `run_h5` from its restart data (RUN.restart.h5): the run file
-/// is put back as it was at the checkpoint and the run goes on to its end; the final state is the
-/// one the uninterrupted run reaches, bit for bit. Throws io::RestartError.
+/// Continues the run whose output is `run_h5` from its restart data (RUN.restart.h5): the frame
+/// files written after the checkpoint are removed and the run goes on to its end; the final state
+/// is the one the uninterrupted run reaches, bit for bit. Throws io::RestartError (also for a
+/// missing run file) or io::OutputError (the run's lock is held).
 RunSummary resume_run(const std::filesystem::path& run_h5, const RunOptions& options = {});
 
 /// Version string stored in outputs: "sphfrac <version> (<git commit>)".

@@ -1,8 +1,7 @@
 include(GoogleTest)
 
-# Fast unit and physics tests: the default suite (ctest with no label filter).
-# Tests that expose a known, not yet fixed defect, run apart: `ctest -L known_defect` (see below).
-set(SPHFRAC_KNOWN_DEFECT_TESTS CliInterrupt.KillDuringFrameWritesLeavesAReadableFile)
+# Fast unit and physics tests: the default suite (ctest with no label filter). Long versions of
+# some of them run apart, under their own labels (below).
 file(GLOB_RECURSE UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(sphfrac_tests ${UNIT_TEST_SOURCES})
 target_include_directories(sphfrac_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -12,15 +11,21 @@ target_compile_definitions(sphfrac_tests PRIVATE SPHFRAC_SOURCE_DIR="${PROJECT_S
 add_dependencies(sphfrac_tests sphfrac)
 # One OpenMP thread per test: ctest runs them side by side on every core already. The tests that
 # compare thread counts set theirs explicitly.
-gtest_discover_tests(sphfrac_tests DISCOVERY_TIMEOUT 60 TEST_FILTER -${SPHFRAC_KNOWN_DEFECT_TESTS}
+gtest_discover_tests(sphfrac_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 
-# A kill -9 during a frame's flush leaves, about once in 150 kills, a run file that does not open
-# ("truncated file": the superblock's end of file is past the bytes on disk) or that crashes the
-# HDF5 reader. The test catches it; until the writer is crash-consistent it would make the default
-# suite fail now and then, so it runs on its own: `ctest -L known_defect --repeat until-fail:60`.
-add_test(NAME kill_during_frame_writes COMMAND sphfrac_tests --gtest_filter=${SPHFRAC_KNOWN_DEFECT_TESTS})
-set_tests_properties(kill_during_frame_writes PROPERTIES LABELS known_defect ENVIRONMENT OMP_NUM_THREADS=1)
+# kill -9 at 1,000 random moments of runs writing a frame every few steps (the default suite makes
+# 8): every run left must read, with no reader crash. About 20 minutes: `ctest -L kill_long`.
+add_test(NAME kill_during_frame_writes_long
+         COMMAND sphfrac_tests --gtest_filter=CliInterrupt.KillDuringFrameWritesLeavesAReadableFile)
+set_tests_properties(kill_during_frame_writes_long PROPERTIES LABELS kill_long TIMEOUT 7200
+                     ENVIRONMENT "OMP_NUM_THREADS=1;SPHFRAC_KILL_TRIALS=1000")
+
+# Eight runs at once, each into its own folder, each equal to the same run made alone (the default
+# suite runs two): `ctest -L load`.
+add_test(NAME concurrent_runs_8 COMMAND sphfrac_tests --gtest_filter=CliConcurrent.RunsAtOnceEqualTheRunAlone)
+set_tests_properties(concurrent_runs_8 PROPERTIES LABELS load TIMEOUT 1800
+                     ENVIRONMENT "OMP_NUM_THREADS=1;SPHFRAC_CONCURRENT_RUNS=8")
 
 # Slow validation runs: `ctest -L validation` (see README).
 file(GLOB_RECURSE VALIDATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)

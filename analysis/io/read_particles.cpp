@@ -14,13 +14,16 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <new>
 #include <numeric>
+#include <set>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
 
 #include "sim/io/hdf5_support.hpp"
+#include "sim/io/run_layout.hpp"
 
 namespace analysis {
 namespace {
@@ -166,97 +169,25 @@ using sim::io::hdf5_reason;
 using sim::io::Hid;
 using sim::io::SilenceHdf5;
 
-class RunFile {
+// One HDF5 file opened for reading, with the checked accessors every part of a run file uses.
+// Errors name the file the user gave (`report_as`, e.g. the head RUN.h5) and, prefixed by `label`
+// (e.g. "disc.frames/000003.h5:"), the dataset or attribute; a checksum failure says "checksum
+// mismatch".
+class H5In {
  public:
-  explicit RunFile(std::string path) : path_(std::move(path)), file_(open()) {
+  explicit H5In(std::string path, std::string report_as = "", std::string label = "")
+      : path_(std::move(path)),
+        report_(report_as.empty() ? path_ : std::move(report_as)),
+        label_(std::move(label)),
+        file_(open()) {
     std::error_code ec;
     file_bytes_ = std::filesystem::file_size(path_, ec);
-    const auto format =
-        has_attr(file_, "format") ? strings(file_, true, "/", "format") : std::vector<std::string>{};
-    if (format.size() != 1 || format.front() != "sphfrac-run")
-      fail("/", "not a sphfrac run file (root attribute format != \"sphfrac-run\")");
-    format_version_ = static_cast<int>(number<std::int64_t>(file_, "/", "format_version"));
-    if (format_version_ != 1)
-      fail("/", fmt::format("format_version {} is not supported (this build reads 1)", format_version_));
   }
+  const std::string& path() const { return path_; }
+  hid_t id() const { return file_; }
 
-  RunMeta meta() const {
-    RunMeta m;
-    m.format_version = format_version_;
-    m.dimension = static_cast<int>(number<std::int64_t>(file_, "/", "dimension"));
-    if (m.dimension != 2 && m.dimension != 3)
-      fail("/", fmt::format("dimension {} is not 2 or 3", m.dimension));
-    m.spacing = non_negative(number<double>(file_, "/", "spacing"), "/@spacing");
-    m.smoothing_length = non_negative(number<double>(file_, "/", "smoothing_length"), "/@smoothing_length");
-    m.seed = number<std::uint64_t>(file_, "/", "seed");
-    m.version = string_attr(file_, "/", "version");
-    m.scene_file = string_attr(file_, "/", "scene_file");
-    Hid scene(make(H5Dopen2(file_, "/scene", H5P_DEFAULT), "/scene", "missing"), H5Dclose);
-    const auto toml = strings(scene, false, "/scene", "");
-    if (toml.size() != 1) fail("/scene", "expected one string");
-    m.scene_toml = toml.front();
-    for (const std::string& g : frame_groups()) {
-      Hid group(make(H5Gopen2(file_, g.c_str(), H5P_DEFAULT), g, "cannot open group"), H5Gclose);
-      m.frames.push_back({g, finite(number<double>(group, g, "time"), g + "/@time"),
-                          finite(number<double>(group, g, "time_since_contact"), g + "/@time_since_contact"),
-                          number<std::int64_t>(group, g, "step")});
-    }
-    return m;
-  }
-
-  ParticleSet particles(const ReadOptions& opt) const {
-    const RunMeta m = meta();
-    std::vector<double> times;
-    for (const FrameMeta& f : m.frames) times.push_back(f.time_since_contact);
-    const FrameMeta& f = m.frames[choose_snapshot(path_, m.frames.size(), times, opt)];
-    const std::string& g = f.group;
-    ParticleSet p;
-    p.source = path_;
-    p.dim = m.dimension;
-    p.time = f.time_since_contact;
-    if (m.spacing > 0.0) p.spacing = m.spacing;
-    p.id = ids(g + "/id");
-    const std::size_t n = p.id.size();
-    if (!exists(g + "/velocity"))  // the solver writes it only when [output] fields asks for it
-      fail(g + "/velocity", "missing dataset (add \"velocity\" to the scene's [output] fields)");
-    const auto x = doubles(g + "/position", n, 3, true), v = doubles(g + "/velocity", n, 3, true);
-    p.mass = doubles(g + "/mass", n, 1, true);
-    p.damage = doubles(g + "/damage", n, 1, false);
-    if (p.damage.empty()) p.damage.assign(n, 0.0);
-    p.von_mises = doubles(g + "/von_mises", n, 1, false);
-    if (p.von_mises.empty()) p.von_mises = von_mises_from_stress(doubles(g + "/stress", n, 6, false));
-    for (std::size_t i = 0; i < n; ++i) {
-      p.x.emplace_back(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-      p.v.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-    }
-    validate(p, [&](std::size_t i) { return fmt::format("{} row {}", g, i); });
-    return p;
-  }
-
-  RunTimeSeries timeseries() const {
-    RunTimeSeries ts;
-    Hid group(make(H5Gopen2(file_, "/timeseries", H5P_DEFAULT), "/timeseries", "missing"), H5Gclose);
-    if (has_attr(group, "dt_limiter_names"))
-      ts.dt_limiter_names = strings(group, true, "/timeseries", "dt_limiter_names");
-    ts.names = has_attr(group, "column_names") ? strings(group, true, "/timeseries", "column_names")
-                                               : link_names(group, "/timeseries");
-    std::optional<std::size_t> rows;
-    for (const std::string& name : ts.names) {
-      const std::string ds = "/timeseries/" + name;
-      auto column = doubles(ds, std::nullopt, 1, true);
-      for (std::size_t r = 0; r < column.size(); ++r)
-        if (!std::isfinite(column[r])) fail(ds, fmt::format("row {} is {}", r, column[r]));
-      if (rows && *rows != column.size())
-        fail(ds, fmt::format("has {} rows, other columns have {}", column.size(), *rows));
-      rows = column.size();
-      ts.columns[name] = std::move(column);
-    }
-    return ts;
-  }
-
- private:
   [[noreturn]] void fail(const std::string& where, const std::string& reason) const {
-    throw InputError(path_, where, reason);
+    throw InputError(report_, label_.empty() ? where : label_ + (where.empty() ? "" : where), reason);
   }
   hid_t make(hid_t id, const std::string& where, const std::string& what) const {
     if (id < 0) fail(where, what + ": " + hdf5_reason());
@@ -275,7 +206,16 @@ class RunFile {
         H5Fclose);
   }
 
-  static bool has_attr(hid_t obj, const char* name) { return H5Aexists(obj, name) > 0; }
+  // Absent or present; a header that fails its checksum is an error, not an absent attribute.
+  bool has_attr(hid_t obj, const char* name) const {
+    const htri_t e = H5Aexists(obj, name);
+    if (e < 0) {
+      const std::string why = hdf5_reason();
+      if (why.find("checksum") != std::string::npos) fail(std::string("@") + name, why);
+      return false;
+    }
+    return e > 0;
+  }
 
   double finite(double v, const std::string& where) const {
     if (!std::isfinite(v)) fail(where, fmt::format("{} is not finite", v));
@@ -391,6 +331,28 @@ class RunFile {
 
   bool exists(const std::string& path) const { return H5Lexists(file_, path.c_str(), H5P_DEFAULT) > 0; }
 
+  // Reads every dataset directly under the root (all of a frame's fields, also those the analysis
+  // does not use), so that their checksums are checked: a frame file with any damaged field is
+  // refused as a whole.
+  void verify_root_datasets() const {
+    for (const std::string& name : link_names(file_, "/")) {
+      const std::string ds = "/" + name;
+      H5O_info_t info{};
+      ok(H5Oget_info_by_name(file_, ds.c_str(), &info, H5P_DEFAULT), ds, "cannot open");
+      if (info.type != H5O_TYPE_DATASET) continue;
+      Hid set(make(H5Dopen2(file_, ds.c_str(), H5P_DEFAULT), ds, "cannot open"), H5Dclose);
+      Hid type(make(H5Dget_type(set), ds, "type"), H5Tclose);
+      Hid space(make(H5Dget_space(set), ds, "dataspace"), H5Sclose);
+      const hssize_t n = H5Sget_simple_extent_npoints(space);
+      const double bytes = double(std::max<hssize_t>(n, 0)) * double(H5Tget_size(type));
+      if (n < 0 || bytes > double(file_bytes_) * kMaxCompressionRatio)
+        fail(ds, "does not fit in the file (truncated or corrupt)");
+      if (H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) > 0) continue;
+      std::vector<char> buf(static_cast<std::size_t>(bytes));
+      if (!buf.empty()) ok(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), ds, "cannot read");
+    }
+  }
+
   // n (x components) numbers; rank 1 for one component, else n x components. `n` nullopt: any
   // length (1-D). Missing optional dataset: empty vector.
   std::vector<double> doubles(const std::string& ds, std::optional<std::size_t> n, int components,
@@ -456,11 +418,223 @@ class RunFile {
     return out;
   }
 
-  std::string path_;
+  std::string path_, report_, label_;
   SilenceHdf5 silence_;  // before file_: silent while opening, restored after closing
   Hid file_;
-  int format_version_ = 0;
   std::uintmax_t file_bytes_ = 0;
+};
+
+// A sphfrac run: format 2 is the head file RUN.h5 plus one file per frame in RUN.frames/ and the
+// end record RUN.end.h5 (sim/io/run_layout.hpp); format 1 is the older single file with every
+// frame in /frames. A frame file given on its own ("sphfrac-frame") reads as a run of one frame.
+class RunFile {
+ public:
+  explicit RunFile(std::string path) : head_(std::move(path)) {
+    const hid_t f = head_.id();
+    const auto format =
+        head_.has_attr(f, "format") ? head_.strings(f, true, "/", "format") : std::vector<std::string>{};
+    const std::string kind = format.size() == 1 ? format.front() : "";
+    if (kind != "sphfrac-run" && kind != "sphfrac-frame")
+      head_.fail("/", "not a sphfrac run file (root attribute format != \"sphfrac-run\")");
+    frame_file_ = kind == "sphfrac-frame";
+    format_version_ = static_cast<int>(head_.number<std::int64_t>(f, "/", "format_version"));
+    if (format_version_ != 2 && (format_version_ != 1 || frame_file_))
+      head_.fail(
+          "/", fmt::format("format_version {} is not supported (this build reads 1 and 2)", format_version_));
+    if (format_version_ == 1) note_no_checksums(head_.path());
+  }
+
+  RunMeta meta() const {
+    const hid_t f = head_.id();
+    RunMeta m;
+    m.format_version = format_version_;
+    m.dimension = static_cast<int>(head_.number<std::int64_t>(f, "/", "dimension"));
+    if (m.dimension != 2 && m.dimension != 3)
+      head_.fail("/", fmt::format("dimension {} is not 2 or 3", m.dimension));
+    m.spacing = head_.non_negative(head_.number<double>(f, "/", "spacing"), "/@spacing");
+    if (frame_file_) {  // a frame on its own: no scene, one frame
+      m.frames.push_back(frame_meta(head_, "", -1));
+      return m;
+    }
+    m.smoothing_length =
+        head_.non_negative(head_.number<double>(f, "/", "smoothing_length"), "/@smoothing_length");
+    m.seed = head_.number<std::uint64_t>(f, "/", "seed");
+    m.version = head_.string_attr(f, "/", "version");
+    m.scene_file = head_.string_attr(f, "/", "scene_file");
+    Hid scene(head_.make(H5Dopen2(f, "/scene", H5P_DEFAULT), "/scene", "missing"), H5Dclose);
+    const auto toml = head_.strings(scene, false, "/scene", "");
+    if (toml.size() != 1) head_.fail("/scene", "expected one string");
+    m.scene_toml = toml.front();
+    if (format_version_ == 1) {
+      for (const std::string& g : head_.frame_groups()) m.frames.push_back(frame_meta(head_, g, -1));
+      return m;
+    }
+    std::size_t expected = 0;
+    for (const auto& [k, file] : sim::io::list_frame_files(head_.path())) {
+      if (k != expected)
+        throw InputError(
+            file.string(), "",
+            fmt::format("frame {} is missing before this one (a frame file was removed)", expected));
+      const H5In frame(file.string(), head_.path(), frame_label(file));
+      m.frames.push_back(frame_meta(frame, "", static_cast<std::int64_t>(k)));
+      ++expected;
+    }
+    return m;
+  }
+
+  ParticleSet particles(const ReadOptions& opt) const {
+    const RunMeta m = meta();
+    std::vector<double> times;
+    for (const FrameMeta& f : m.frames) times.push_back(f.time_since_contact);
+    const FrameMeta& f = m.frames[choose_snapshot(head_.path(), m.frames.size(), times, opt)];
+    std::optional<H5In> frame;
+    if (f.file != head_.path()) frame.emplace(f.file, head_.path(), frame_label(f.file));
+    const H5In& in = frame ? *frame : head_;
+    const std::string& g = f.group;
+    ParticleSet p;
+    p.source = head_.path();
+    p.dim = m.dimension;
+    p.time = f.time_since_contact;
+    if (m.spacing > 0.0) p.spacing = m.spacing;
+    p.id = in.ids(g + "/id");
+    const std::size_t n = p.id.size();
+    if (!in.exists(g + "/velocity"))  // the solver writes it only when [output] fields asks for it
+      in.fail(g + "/velocity", "missing dataset (add \"velocity\" to the scene's [output] fields)");
+    const auto x = in.doubles(g + "/position", n, 3, true), v = in.doubles(g + "/velocity", n, 3, true);
+    p.mass = in.doubles(g + "/mass", n, 1, true);
+    p.damage = in.doubles(g + "/damage", n, 1, false);
+    if (p.damage.empty()) p.damage.assign(n, 0.0);
+    p.von_mises = in.doubles(g + "/von_mises", n, 1, false);
+    if (p.von_mises.empty())
+      p.von_mises = H5In::von_mises_from_stress(in.doubles(g + "/stress", n, 6, false));
+    for (std::size_t i = 0; i < n; ++i) {
+      p.x.emplace_back(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+      p.v.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    }
+    if (format_version_ == 2) in.verify_root_datasets();
+    std::string row = frame ? frame_label(f.file) : g;  // "disc.frames/000003.h5:" or "/frames/000003"
+    if (!row.empty() && row.back() == ':') row.pop_back();
+    row += row.empty() ? "row" : " row";
+    validate(p, [&](std::size_t i) { return fmt::format("{} {}", row, i); });
+    return p;
+  }
+
+  RunTimeSeries timeseries() const {
+    RunTimeSeries ts;
+    if (format_version_ == 1) {
+      read_rows(head_, ts, true);
+      return ts;
+    }
+    if (!frame_file_) {
+      Hid group(head_.make(H5Gopen2(head_.id(), "/timeseries", H5P_DEFAULT), "/timeseries", "missing"),
+                H5Gclose);
+      if (head_.has_attr(group, "dt_limiter_names"))
+        ts.dt_limiter_names = head_.strings(group, true, "/timeseries", "dt_limiter_names");
+    }
+    // The rows are spread over the frame files (those since the frame before) and the end record
+    // (those after the last frame): concatenated in that order.
+    if (frame_file_) {
+      read_rows(head_, ts, false);
+      return ts;
+    }
+    for (const FrameMeta& f : meta().frames)
+      read_rows(H5In(f.file, head_.path(), frame_label(f.file)), ts, false);
+    const auto end = sim::io::end_record_path(head_.path());
+    std::error_code ec;
+    if (std::filesystem::exists(end, ec))
+      read_rows(H5In(end.string(), head_.path(), frame_label(end)), ts, false);
+    return ts;
+  }
+
+  RunEndRecord end_record() const {
+    RunEndRecord r;
+    r.format_version = format_version_;
+    if (format_version_ == 1 || frame_file_) return r;
+    const auto path = sim::io::end_record_path(head_.path());
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return r;
+    const H5In end(path.string(), head_.path(), frame_label(path));
+    const hid_t f = end.id();
+    r.recorded = true;
+    r.status = end.string_attr(f, "/", "status");
+    r.reason = end.string_attr(f, "/", "reason");
+    r.message = end.string_attr(f, "/", "message");
+    r.time = end.finite(end.number<double>(f, "/", "time"), "/@time");
+    r.step = end.number<std::int64_t>(f, "/", "step");
+    if (r.status != "completed" && r.status != "stopped" && r.status != "interrupted")
+      end.fail("/@status", fmt::format("unknown end status '{}'", r.status));
+    return r;
+  }
+
+ private:
+  // "disc.frames/000003.h5:": a file of the run as named in messages, relative to the head's folder.
+  std::string frame_label(const std::filesystem::path& file) const {
+    const auto rel = file.parent_path() == std::filesystem::path(head_.path()).parent_path()
+                         ? file.filename()
+                         : file.parent_path().filename() / file.filename();
+    return rel.string() + ":";
+  }
+
+  // A frame's attributes: of the group g in a format-1 file, of the root of a frame file.
+  static FrameMeta frame_meta(const H5In& in, const std::string& g, std::int64_t index) {
+    const std::string where = g.empty() ? "/" : g;
+    Hid group(in.make(H5Gopen2(in.id(), where.c_str(), H5P_DEFAULT), where, "cannot open group"), H5Gclose);
+    if (index >= 0) {  // a frame file of a run: its own index must match its name
+      const auto k = in.number<std::int64_t>(group, where, "frame");
+      if (k != index) in.fail("/@frame", fmt::format("frame {} in a file named as frame {}", k, index));
+    }
+    const std::string at = g.empty() ? "/@" : g + "/@";
+    return {in.path(), g, in.finite(in.number<double>(group, where, "time"), at + "time"),
+            in.finite(in.number<double>(group, where, "time_since_contact"), at + "time_since_contact"),
+            in.number<std::int64_t>(group, where, "step")};
+  }
+
+  // Appends the /timeseries rows of `in` to ts (format 1: the whole series, and its limiter names).
+  static void read_rows(const H5In& in, RunTimeSeries& ts, bool whole) {
+    Hid group(in.make(H5Gopen2(in.id(), "/timeseries", H5P_DEFAULT), "/timeseries", "missing"), H5Gclose);
+    if (whole && in.has_attr(group, "dt_limiter_names"))
+      ts.dt_limiter_names = in.strings(group, true, "/timeseries", "dt_limiter_names");
+    std::vector<std::string> names;
+    if (in.has_attr(group, "column_names"))
+      names = in.strings(group, true, "/timeseries", "column_names");
+    else if (whole)
+      names = in.link_names(group, "/timeseries");
+    if (names.empty()) return;  // a frame file written before the first row
+    if (ts.names.empty()) {
+      ts.names = names;
+      for (const auto& n : names) ts.columns[n];
+    } else if (names != ts.names) {
+      in.fail("/timeseries/@column_names", "the columns differ from those of the frames before");
+    }
+    std::optional<std::size_t> rows;
+    for (const std::string& name : names) {
+      const std::string ds = "/timeseries/" + name;
+      auto column = in.doubles(ds, std::nullopt, 1, true);
+      for (std::size_t r = 0; r < column.size(); ++r)
+        if (!std::isfinite(column[r])) in.fail(ds, fmt::format("row {} is {}", r, column[r]));
+      if (rows && *rows != column.size())
+        in.fail(ds, fmt::format("has {} rows, other columns have {}", column.size(), *rows));
+      rows = column.size();
+      auto& all = ts.columns[name];
+      all.insert(all.end(), column.begin(), column.end());
+    }
+  }
+
+  // Said once per file and process: a format-1 file has no checksums, so damage goes unnoticed.
+  static void note_no_checksums(const std::string& path) {
+    static std::mutex mutex;
+    static std::set<std::string> told;
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (told.insert(path).second)
+      std::fprintf(stderr,
+                   "note: %s is a run file of format 1 (before the frame-per-file layout): it carries no "
+                   "checksums, so damage to its data cannot be detected\n",
+                   path.c_str());
+  }
+
+  H5In head_;
+  bool frame_file_ = false;
+  int format_version_ = 0;
 };
 
 // ---------------------------------------------------------------- CSV
@@ -787,6 +961,20 @@ RunTimeSeries read_timeseries(const std::string& h5_path) {
 
 RunMeta read_run_meta(const std::string& h5_path) {
   return guarded(h5_path, [&] { return RunFile(h5_path).meta(); });
+}
+
+RunEndRecord read_run_end(const std::string& h5_path) {
+  return guarded(h5_path, [&] { return RunFile(h5_path).end_record(); });
+}
+
+std::string RunEndRecord::summary() const {
+  if (format_version == 1) return "not recorded (a run file of format 1 has no end record)";
+  if (!recorded) return "unfinished: no end record (the run was killed, or is still running)";
+  if (status == "completed") return fmt::format("completed at t = {:.4g} ms (step {})", time * 1e3, step);
+  if (status == "stopped")
+    return fmt::format("stopped by the health check '{}' at t = {:.4g} ms (step {})", reason, time * 1e3,
+                       step);
+  return fmt::format("interrupted by {} at t = {:.4g} ms (step {})", reason, time * 1e3, step);
 }
 
 }  // namespace analysis

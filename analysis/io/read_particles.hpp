@@ -41,13 +41,14 @@ struct RunTimeSeries {
 RunTimeSeries read_timeseries(const std::string& h5_path);
 
 struct FrameMeta {
-  std::string group;  ///< e.g. "/frames/000003"
+  std::string file;   ///< the file holding the frame: RUN.frames/000003.h5 (format 1: the run file)
+  std::string group;  ///< its group in that file: "" (the root), format 1 "/frames/000003"
   double time = 0.0;
   double time_since_contact = 0.0;
   std::int64_t step = 0;
 };
 
-/// Run metadata of a sphfrac run file (root attributes, /scene, one entry per frame).
+/// Run metadata of a sphfrac run (the head file's attributes and /scene, one entry per frame file).
 struct RunMeta {
   int dimension = 2;
   double spacing = 0.0;
@@ -60,5 +61,21 @@ struct RunMeta {
   std::vector<FrameMeta> frames;
 };
 RunMeta read_run_meta(const std::string& h5_path);
+
+/// How a run ended, from its end record RUN.end.h5 (docs/file-format.md).
+struct RunEndRecord {
+  int format_version = 0;  ///< of the run; format 1 has no end record
+  bool recorded = false;   ///< false: no end record (killed, still running, or format 1)
+  std::string status;      ///< "completed", "stopped" (a health check), "interrupted" (a signal)
+  std::string reason;      ///< the health check or the signal, e.g. "energy_growth", "SIGTERM"
+  std::string message;
+  double time = 0.0;  ///< physical time reached (s)
+  std::int64_t step = 0;
+  bool completed() const { return recorded && status == "completed"; }
+  /// One line for reports: "completed at t = 0.25 ms (step 812)", "unfinished: no end record ...".
+  std::string summary() const;
+};
+/// Throws InputError for a damaged end record; a run without one is not an error (recorded = false).
+RunEndRecord read_run_end(const std::string& h5_path);
 
 }  // namespace analysis

@@ -31,6 +31,12 @@ struct Provenance {
   std::string scene_file;
   std::string version;  ///< version / commit of the code that wrote the run
   std::optional<std::uint64_t> seed;
+  /// How the run ended (sphfrac runs only, from its end record): RunEndRecord::summary(), e.g.
+  /// "completed at t = 1 ms (step 3021)" or "unfinished: no end record (...)"; empty otherwise.
+  std::string run_end;
+  /// Stopped by a health check, interrupted by a signal, or without an end record (killed or still
+  /// running). A format-1 run file records nothing and counts as finished.
+  bool run_unfinished = false;
 };
 
 }  // namespace analysis

@@ -46,7 +46,9 @@ void write_md(std::ostream& o, const std::vector<ComparedRun>& runs, const std::
     if (p.seed) o << ", seed " << *p.seed;
     o << "; debris at damage >= " << format::num(r.result.labels.damage_threshold) << ", link "
       << format::num(r.result.labels.link_length * 1e3)
-      << " mm, fragments of >= " << r.result.options.min_fragment_particles << " particles\n";
+      << " mm, fragments of >= " << r.result.options.min_fragment_particles << " particles";
+    if (!p.run_end.empty()) o << "; " << (p.run_unfinished ? "**unfinished**: " : "the run ") << p.run_end;
+    o << "\n";
   }
   o << "\n| quantity |";
   std::string rule = "|---|";

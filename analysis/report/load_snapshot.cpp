@@ -25,6 +25,9 @@ LoadedSnapshot load_snapshot(const std::string& path, const ReadOptions& read,
     out.provenance.scene_file = meta.scene_file;
     out.provenance.version = meta.version;
     out.provenance.seed = meta.seed;
+    const RunEndRecord end = read_run_end(path);
+    out.provenance.run_end = end.summary();
+    out.provenance.run_unfinished = end.format_version >= 2 && !end.completed();
     out.history = run_history(read_timeseries(path), path);
   }
   if (initial_speed) {

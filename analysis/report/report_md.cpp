@@ -129,6 +129,9 @@ void largest(std::ostream& o, const AnalysisResult& r) {
 
 void write_report_md(std::ostream& o, const AnalysisResult& r, const std::vector<PlotFile>& plots) {
   o << "# Fragment analysis: " << r.provenance.input << "\n\n";
+  if (!r.provenance.run_end.empty())
+    o << (r.provenance.run_unfinished ? "**The run did not complete.** " : "")
+      << "How the run ended: " << r.provenance.run_end << ".\n\n";
   o << "Written by `sphfrac analyze`. Units SI"
     << (r.dim == 2 ? "; 2D masses and energies per metre of depth" : "")
     << ". Definitions: docs/analysis.md.\n\n";

@@ -75,6 +75,9 @@ json summary_json(const AnalysisResult& r) {
   json j;
   j["schema"] = "sphfrac-analysis-summary";
   j["schema_version"] = kSummarySchemaVersion;
+  j["run_end"] = r.provenance.run_end.empty()
+                     ? json(nullptr)
+                     : json{{"summary", r.provenance.run_end}, {"unfinished", r.provenance.run_unfinished}};
   j["input"] = {{"file", r.provenance.input},
                 {"selection", r.provenance.selection},
                 {"time", r.time},

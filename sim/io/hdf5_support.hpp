@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,7 +58,10 @@ class SilenceHdf5 {
 };
 
 // The outermost and innermost entries of HDF5's error stack: what failed and the root cause
-// (which carries errno and the OS message for file errors).
+// (which carries errno and the OS message for file errors). A checksum failure anywhere on the
+// stack (Fletcher32 on a dataset's data, or HDF5's own metadata checksum on an object header,
+// which covers its attributes) starts the text with "checksum mismatch", the words readers and
+// users look for: the bytes on disk are not the bytes that were written.
 inline std::string hdf5_reason() {
   std::vector<std::string> msgs;
   H5Ewalk2(
@@ -69,8 +73,50 @@ inline std::string hdf5_reason() {
       &msgs);
   H5Eclear2(H5E_DEFAULT);
   if (msgs.empty()) return "unknown HDF5 error";
-  if (msgs.size() == 1) return msgs.front();
-  return msgs.front() + " (" + msgs.back() + ")";
+  const bool checksum = std::any_of(msgs.begin(), msgs.end(), [](const std::string& m) {
+    return m.find("checksum") != std::string::npos || m.find("Fletcher32") != std::string::npos;
+  });
+  const std::string text = msgs.size() == 1 ? msgs.front() : msgs.front() + " (" + msgs.back() + ")";
+  return checksum ? "checksum mismatch: the stored bytes were damaged after they were written (" + text + ")"
+                  : text;
+}
+
+// Every file sphfrac writes uses the 1.8 file format: version-2 superblock and object headers,
+// both with HDF5's metadata checksum (so every attribute, stored in its object's header, is
+// covered), and groups that keep links in the header instead of a local heap.
+inline hid_t make_file_access() {
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  if (fapl < 0) return fapl;
+  // No file lock: ParaView or `sphfrac analyze` may read the files of a run in progress. The run
+  // holds its own lock (sim/io/run_lock.hpp).
+  H5Pset_file_locking(fapl, false, true);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110);
+  return fapl;
+}
+
+/// Rows per chunk of a checksummed dataset: at most this many values of the first dimension.
+/// 8,192 rows of 3 doubles are 192 KiB, of one double 64 KiB (measured: docs/file-format.md).
+constexpr hsize_t kChunkRowsMax = 8192;
+
+// Dataset creation properties: chunked along the first dimension (a dataset of no rows gets an
+// unlimited extent, as HDF5 wants chunks of at least one row) with the Fletcher32 checksum filter.
+// `dims` must have `rank` entries; `maxdims` is filled in.
+inline hid_t make_checksummed_dcpl(int rank, const hsize_t* dims, hsize_t* maxdims,
+                                   hsize_t chunk_rows = kChunkRowsMax) {
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  if (dcpl < 0) return dcpl;
+  std::array<hsize_t, 4> chunk{};
+  for (int k = 0; k < rank; ++k) {
+    maxdims[k] = dims[k];
+    chunk[k] = std::max<hsize_t>(1, dims[k]);
+  }
+  chunk[0] = std::max<hsize_t>(1, std::min(dims[0], chunk_rows));
+  if (dims[0] == 0) maxdims[0] = H5S_UNLIMITED;
+  if (H5Pset_chunk(dcpl, rank, chunk.data()) < 0 || H5Pset_fletcher32(dcpl) < 0) {
+    H5Pclose(dcpl);
+    return -1;
+  }
+  return dcpl;
 }
 
 // Fixed-length, NUL-padded UTF-8 strings, packed into one buffer. Not variable-length on purpose:

@@ -1,9 +1,11 @@
 #pragma once
-// Restart data: a complete copy of the run file as it was at the checkpoint, plus a /restart group
-// with the solver's full state. Written to RUN.restart.h5.tmp and renamed, so a kill at any moment
-// (even during a write) leaves either the previous restart file or the new one, both complete;
-// and because it holds the frames and time series up to the checkpoint, a run file damaged by the
-// kill is simply replaced from it on resume.
+// Restart data RUN.restart.h5: the resolved scene and a /restart group with the solver's full
+// state and whatever the run loop needs (its counters, the frames written, the time-series rows
+// not yet in a frame file). The frames themselves stay in RUN.frames/: each is complete once
+// written, and a resume removes those written after the checkpoint. Written through
+// RUN.restart.h5.tmp, fsync and a rename (sim/io/h5_file_writer.hpp), so a kill or a power loss
+// at any moment leaves the previous restart data or the new one; every array carries a Fletcher32
+// checksum and every attribute HDF5's metadata checksum, so damaged data is refused, not loaded.
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -29,14 +31,13 @@ class RestartError : public std::runtime_error {
 /// RUN.h5 -> RUN.restart.h5.
 std::filesystem::path restart_path(const std::filesystem::path& run_h5);
 
-/// Copies the (flushed) run file and adds `state` to the copy; atomic by rename. Throws OutputError.
-void write_restart(const std::filesystem::path& run_h5, const RestartState& state);
+/// Writes `state` and the scene (its resolved text and the path it came from); atomic by rename.
+/// Throws OutputError.
+void write_restart(const std::filesystem::path& run_h5, const RestartState& state,
+                   const std::string& scene_toml, const std::string& scene_file);
 
-/// The state of RUN.restart.h5, plus strings "scene_toml" and "scene_file" from the run metadata.
-/// Throws RestartError.
+/// The state of RUN.restart.h5, plus strings "scene_toml" and "scene_file". Throws RestartError
+/// (a checksum failure says "checksum mismatch" and names the dataset or attribute).
 RestartState read_restart(const std::filesystem::path& run_h5);
-
-/// Replaces RUN.h5 by the restart file's copy of it (without the /restart group), by rename.
-void restore_run_file(const std::filesystem::path& run_h5);
 
 }  // namespace sim::io

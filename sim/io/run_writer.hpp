@@ -1,9 +1,16 @@
 #pragma once
-// Writes one run to an HDF5 file (layout: docs/file-format.md) plus an XDMF index beside it.
-// The file is flushed after every frame, so it stays readable if the process dies between frames.
-// Every failure, and every refused value (NaN, inf, inconsistent shapes), throws OutputError.
+// Writes one run (layout: docs/file-format.md, paths: sim/io/run_layout.hpp): the head file RUN.h5
+// once at the start, one file per frame in RUN.frames/ (with the time-series rows recorded since
+// the previous frame), the end record RUN.end.h5 when the run ends, and the XDMF index RUN.xdmf
+// after every frame. Each file is written under a temporary name, fsync'ed and renamed into place
+// and never modified afterwards, so a kill or power loss at any moment leaves every file complete
+// or absent. Every failure, and every refused value (NaN, inf, inconsistent shapes), throws
+// OutputError.
+#include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "sim/io/frame.hpp"
 #include "sim/io/output_error.hpp"
@@ -13,41 +20,59 @@ namespace sim::io {
 /// Call first in main(), before any HDF5 use. After a failed write (full disk) HDF5 1.10 cannot
 /// close the file, and its exit-time clean-up then crashes on that half-closed file (SIGSEGV in
 /// H5F__close_cb); without the clean-up the process ends with the exit code it chose. Every file
-/// we write is flushed and closed explicitly, so the clean-up is not needed.
+/// we write is closed explicitly, so the clean-up is not needed.
 void disable_hdf5_exit_cleanup();
+
+/// How a run ended: the end record RUN.end.h5. No end record: killed, or still running.
+struct RunEnd {
+  std::string status;   ///< "completed", "stopped" (a health check) or "interrupted" (a signal)
+  std::string reason;   ///< the health check or the signal ("SIGTERM"); empty when completed
+  std::string message;  ///< the health check's message, if any
+  double time = 0.0;    ///< physical time reached (s)
+  std::int64_t step = 0;
+};
+
+/// Time-series rows not yet in a frame file: the column names and, per column, the values.
+struct PendingRows {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> values;
+};
 
 class RunWriter {
  public:
-  /// Creates (truncates) `h5_path` and writes the run metadata; the XDMF goes to the same stem
-  /// with extension ".xdmf".
+  /// A new run: removes the files of an earlier run of the same name (end record, frames, index),
+  /// then writes the head file `h5_path`. Take the run's lock (sim/io/run_lock.hpp) first.
   RunWriter(const std::filesystem::path& h5_path, const RunInfo& info);
-  /// Opens an existing run file to append to it (a resumed run): the frames and time-series rows
-  /// already in it stay, numbering and columns continue from them.
-  static RunWriter reopen(const std::filesystem::path& h5_path);
-  ~RunWriter();  ///< flushes and closes; never throws (a failure is logged)
+  /// Continues the run of `h5_path` (a resume) after its first `frames` frames: later frame files
+  /// and the end record are removed, numbering goes on from `frames`, and `pending` (the rows
+  /// recorded after frame frames-1, from the restart data) go into the next frame file.
+  static RunWriter reopen(const std::filesystem::path& h5_path, std::size_t frames, PendingRows pending);
+  ~RunWriter();
   RunWriter(RunWriter&&) noexcept;
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
   RunWriter& operator=(RunWriter&&) = delete;
 
-  /// Writes /frames/NNNNNN (NNNNNN = 0, 1, ... in call order), then flush(). The frame is checked
-  /// first, so a refused frame leaves nothing in the file.
+  /// Writes RUN.frames/NNNNNN.h5 (NNNNNN = 0, 1, ... in call order) with the pending rows, then
+  /// the XDMF index. The frame is checked first, so a refused frame writes nothing.
   void write_frame(const Frame& frame);
 
-  /// Buffers one row; the first row fixes the column names and order, later rows must match.
-  /// Buffered rows are written every kRowsPerWrite rows and by flush().
+  /// Buffers one row for the next frame file; the first row fixes the column names and order,
+  /// later rows must match.
   void append_timeseries(const TimeSeriesRow& row);
 
-  /// Writes buffered rows, flushes HDF5 to disk and rewrites the XDMF index.
-  void flush();
+  /// The rows recorded since the last frame (for the restart data).
+  const PendingRows& pending_rows() const;
+  std::size_t frames() const;
 
-  /// flush() and close the file; later calls throw. Use it to see errors the destructor would hide.
+  /// Writes the end record (with the rows recorded after the last frame) and closes the writer.
+  void finish(const RunEnd& end);
+
+  /// Closes without an end record (the rows after the last frame are dropped); later writes throw.
   void close();
 
   const std::filesystem::path& h5_path() const;
   const std::filesystem::path& xdmf_path() const;
-
-  static constexpr std::size_t kRowsPerWrite = 256;
 
  private:
   RunWriter();

@@ -2,11 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <system_error>
-
+#include "sim/io/durable_file.hpp"
 #include "sim/io/output_error.hpp"
 
 namespace sim::io {
@@ -69,12 +65,11 @@ std::string data_item(const std::string& h5, const std::string& dataset, std::si
 
 }  // namespace
 
-std::string xdmf_grid_text(const std::string& h5_file_name, const XdmfFrame& f) {
-  const std::string h5 = xml_escape(h5_file_name);
+std::string xdmf_grid_text(const XdmfFrame& f) {
+  const std::string h5 = xml_escape(f.file);
   std::string out;
   const std::size_t n = f.particles;
-  const std::string name = "frame_" + f.group.substr(f.group.find_last_of('/') + 1);  // "frame_000003"
-  out += fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", xml_escape(name));
+  out += fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", xml_escape(f.name));
   out += fmt::format("        <Time Value=\"{}\"/>\n", f.time);
   // One vertex cell per particle: ParaView then treats particles as both points and cells.
   out += fmt::format(
@@ -109,18 +104,7 @@ std::string xdmf_document(const std::string& grids) {
 }
 
 void write_xdmf_document(const std::filesystem::path& xdmf_path, const std::string& document) {
-  std::filesystem::path tmp = xdmf_path;
-  tmp += ".tmp";
-  {
-    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    if (!os) throw OutputError(tmp, std::strerror(errno));
-    os << document;
-    os.flush();
-    if (!os) throw OutputError(tmp, "write failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, xdmf_path, ec);  // atomic on POSIX: readers see old or new, never half
-  if (ec) throw OutputError(xdmf_path, "rename from " + tmp.filename().string() + " failed: " + ec.message());
+  write_text_durably(xdmf_path, document);
 }
 
 }  // namespace sim::io

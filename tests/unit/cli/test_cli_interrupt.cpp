@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -101,16 +102,19 @@ pid_t start_small_disc_run(const fs::path& dir, const std::vector<std::string>& 
 
 TEST(CliInterrupt, SigtermEndsTheRunWithAValidFile) { stop_run_with(SIGTERM); }
 
-// kill -9 at random moments of a run that writes a frame every few steps: the file it leaves always
-// reads, up to its last complete frame (frames are linked into place only when written; the 1.8
-// file format keeps no local heap whose free list a crash could corrupt). Before both, 2 of 20
-// such kills left a file that did not read.
+// kill -9 at random moments of a run that writes a frame every few steps: the files it leaves always
+// read, up to the last frame whose file was renamed into place (every file is written under a
+// temporary name, fsync'ed and renamed, never modified afterwards). With the single run file of
+// format 1, about 1 in 150 such kills left a file HDF5 could not open or whose reading crashed.
+// SPHFRAC_KILL_TRIALS sets the number of kills (default 8; `ctest -L kill_long` makes 1,000).
 TEST(CliInterrupt, KillDuringFrameWritesLeavesAReadableFile) {
   const fs::path dir = fs::temp_directory_path() / ("sphfrac_kill_frames_" + std::to_string(::getpid()));
+  const char* env = std::getenv("SPHFRAC_KILL_TRIALS");
+  const int trials = env ? std::max(1, std::atoi(env)) : 8;
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> ms(100, 700);
-  int killed = 0;
-  for (int trial = 0; trial < 8; ++trial) {
+  int killed = 0, with_frames = 0, unreadable = 0;
+  for (int trial = 0; trial < trials; ++trial) {
     // 1 ms of physical time runs for well over a second (0.2 ms took 0.33 s on 2026-12-17, so
     // kills at up to 0.7 s had begun to land after the end): every kill falls mid-run.
     const pid_t pid = start_small_disc_run(dir, {"--set", "time.end=1e-3", "--set", "output.every=2e-6"});
@@ -121,12 +125,21 @@ TEST(CliInterrupt, KillDuringFrameWritesLeavesAReadableFile) {
     ::waitpid(pid, &status, 0);
     if (WIFSIGNALED(status)) ++killed;
     const std::string h5 = (dir / "disc.h5").string();
-    if (!fs::exists(h5)) continue;                  // killed before the file was created
-    const auto meta = analysis::read_run_meta(h5);  // throws (fails the test) if it does not read
-    if (meta.frames.empty()) continue;
-    EXPECT_GT(analysis::read_particles(h5).size(), 100u) << "trial " << trial;
+    if (!fs::exists(h5)) continue;  // killed before the head file was in place
+    try {
+      const auto meta = analysis::read_run_meta(h5);
+      analysis::read_timeseries(h5);
+      if (meta.frames.empty()) continue;
+      ++with_frames;
+      EXPECT_GT(analysis::read_particles(h5).size(), 100u) << "trial " << trial;
+    } catch (const std::exception& e) {
+      ++unreadable;
+      ADD_FAILURE() << "trial " << trial << ": " << e.what();
+    }
   }
-  EXPECT_GT(killed, 4);  // most trials really were killed mid-run
+  std::printf("%d trials, %d killed mid-run, %d left frames, %d unreadable\n", trials, killed, with_frames,
+              unreadable);
+  EXPECT_GT(killed, trials / 2);  // most trials really were killed mid-run
   fs::remove_all(dir);
 }
 // kill -9 the moment the run file appears (polled without pause): the file is created under a

@@ -11,11 +11,14 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "analysis/io/read_particles.hpp"
+#include "tests/support/run_files.hpp"
 #include "tests/support/temp_dir_test.hpp"
 
 namespace fs = std::filesystem;
@@ -76,43 +79,21 @@ std::string read_text(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-/// Every dataset of `group` (raw bytes, in name order), for exact comparison.
-std::vector<std::pair<std::string, std::vector<char>>> datasets(const fs::path& file,
-                                                                const std::string& group) {
-  std::vector<std::pair<std::string, std::vector<char>>> out;
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return out;
-  const hid_t g = H5Gopen2(f, group.c_str(), H5P_DEFAULT);
-  H5G_info_t info{};
-  H5Gget_info(g, &info);
-  for (hsize_t k = 0; k < info.nlinks; ++k) {
-    char name[256] = {};
-    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
-    const hid_t ds = H5Dopen2(g, name, H5P_DEFAULT);
-    const hid_t type = H5Dget_type(ds);
-    std::vector<char> bytes(H5Dget_storage_size(ds));
-    if (!bytes.empty()) H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
-    out.emplace_back(name, std::move(bytes));
-    H5Tclose(type);
-    H5Dclose(ds);
-  }
-  H5Gclose(g);
-  H5Fclose(f);
-  return out;
+using testing_support::datasets;
+
+/// The last frame file of the run RUN.h5, by name ("000012.h5"; "" if none).
+std::string last_frame(const fs::path& run_h5) {
+  return testing_support::last_frame_file(run_h5).filename().string();
 }
 
-std::string last_frame(const fs::path& file) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return "";
-  const hid_t g = H5Gopen2(f, "/frames", H5P_DEFAULT);
-  H5G_info_t info{};
-  H5Gget_info(g, &info);
-  char name[64] = {};
-  if (info.nlinks)
-    H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, info.nlinks - 1, name, sizeof name, H5P_DEFAULT);
-  H5Gclose(g);
-  H5Fclose(f);
-  return std::string("/frames/") + name;
+/// The last frame's datasets, raw bytes.
+std::vector<std::pair<std::string, std::vector<char>>> final_frame_data(const fs::path& run_h5) {
+  return datasets(testing_support::last_frame_file(run_h5), "/");
+}
+
+/// The whole time series (concatenated over the frame files and the end record).
+std::map<std::string, std::vector<double>> series(const fs::path& run_h5) {
+  return analysis::read_timeseries(run_h5.string()).columns;
 }
 
 class CliResume : public testing_support::TempDirTest {
@@ -128,8 +109,10 @@ TEST_F(CliResume, KilledAtRandomMomentsThenResumedEndsBitForBit) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const fs::path ref = dir() / "ref" / "disc.h5";
   const std::string final_frame = last_frame(ref);
-  const auto ref_frame = datasets(ref, final_frame), ref_series = datasets(ref, "/timeseries");
+  const auto ref_frame = final_frame_data(ref);
+  const auto ref_series = series(ref);
   ASSERT_FALSE(ref_frame.empty());
+  ASSERT_FALSE(ref_series.at("time").empty());
   EXPECT_FALSE(fs::exists(dir() / "ref" / "disc.restart.h5"));  // a complete run leaves none
 
   std::mt19937 rng(20261215);
@@ -153,8 +136,8 @@ TEST_F(CliResume, KilledAtRandomMomentsThenResumedEndsBitForBit) {
     ASSERT_EQ(code, 0) << "trial " << trial << "\n" << read_text(log);
     std::printf("trial %d: killed %d time(s)\n", trial, kills);
     EXPECT_EQ(last_frame(h5), final_frame);
-    EXPECT_TRUE(datasets(h5, final_frame) == ref_frame) << "trial " << trial << ": final frame differs";
-    EXPECT_TRUE(datasets(h5, "/timeseries") == ref_series) << "trial " << trial << ": time series differs";
+    EXPECT_TRUE(final_frame_data(h5) == ref_frame) << "trial " << trial << ": final frame differs";
+    EXPECT_TRUE(series(h5) == ref_series) << "trial " << trial << ": time series differs";
     EXPECT_FALSE(fs::exists(out / "disc.restart.h5"));
   }
 }
@@ -195,8 +178,8 @@ TEST_F(CliResume, SigtermStopThenResumeEndsBitForBit) {
   // The stop wrote an extra row and frame for the user; the resumed run replaced them.
   const std::string final_frame = last_frame(ref);
   EXPECT_EQ(last_frame(dir() / "disc.h5"), final_frame);
-  EXPECT_TRUE(datasets(dir() / "disc.h5", final_frame) == datasets(ref, final_frame));
-  EXPECT_TRUE(datasets(dir() / "disc.h5", "/timeseries") == datasets(ref, "/timeseries"));
+  EXPECT_TRUE(final_frame_data(dir() / "disc.h5") == final_frame_data(ref));
+  EXPECT_TRUE(series(dir() / "disc.h5") == series(ref));
 }
 
 TEST_F(CliResume, DamagedRestartDataIsRefusedAndTheRunFileKept) {

@@ -13,6 +13,7 @@
 #include "analysis/io/read_particles.hpp"
 #include "sim/io/run_writer.hpp"
 #include "tests/support/input_error.hpp"
+#include "tests/support/run_files.hpp"
 #include "tests/support/temp_dir_test.hpp"
 
 namespace fs = std::filesystem;
@@ -69,30 +70,36 @@ void expect_valid_or_input_error(const std::string& path, const ReadOptions& opt
 
 // --- HDF5 surgery on a valid run file -----------------------------------------------------------
 
+// Opens the file of a run that holds `logical` ("/frames/000001/mass": RUN.frames/000001.h5),
+// and `name` becomes the path inside it ("/mass").
 struct H5File {
   hid_t id;
-  explicit H5File(const std::string& path) : id(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT)) {}
+  H5File(const std::string& run, std::string& name) {
+    auto [file, inside] = testing_support::locate(run, name);
+    name = inside;
+    id = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  }
   ~H5File() { H5Fclose(id); }
 };
 
-void overwrite_doubles(const std::string& path, const std::string& ds, const std::vector<double>& values) {
-  H5File f(path);
+void overwrite_doubles(const std::string& path, std::string ds, const std::vector<double>& values) {
+  H5File f(path, ds);
   const hid_t d = H5Dopen2(f.id, ds.c_str(), H5P_DEFAULT);
   ASSERT_GE(d, 0) << ds;
   ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0);
   H5Dclose(d);
 }
 
-void overwrite_ids(const std::string& path, const std::string& ds, const std::vector<std::int64_t>& values) {
-  H5File f(path);
+void overwrite_ids(const std::string& path, std::string ds, const std::vector<std::int64_t>& values) {
+  H5File f(path, ds);
   const hid_t d = H5Dopen2(f.id, ds.c_str(), H5P_DEFAULT);
   ASSERT_GE(d, 0) << ds;
   ASSERT_GE(H5Dwrite(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0);
   H5Dclose(d);
 }
 
-void set_double_attr(const std::string& path, const std::string& obj, const char* name, double v) {
-  H5File f(path);
+void set_double_attr(const std::string& path, std::string obj, const char* name, double v) {
+  H5File f(path, obj);
   const hid_t o = H5Oopen(f.id, obj.c_str(), H5P_DEFAULT);
   ASSERT_GE(o, 0) << obj;
   const hid_t a = H5Aopen(o, name, H5P_DEFAULT);
@@ -104,9 +111,9 @@ void set_double_attr(const std::string& path, const std::string& obj, const char
 
 // Replaces dataset `ds` by one of `type` with `dims` (data left unwritten), optionally chunked
 // and deflated.
-void replace_dataset(const std::string& path, const std::string& ds, hid_t type, std::vector<hsize_t> dims,
+void replace_dataset(const std::string& path, std::string ds, hid_t type, std::vector<hsize_t> dims,
                      bool deflate = false) {
-  H5File f(path);
+  H5File f(path, ds);
   H5Ldelete(f.id, ds.c_str(), H5P_DEFAULT);
   const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
   const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
@@ -131,7 +138,7 @@ TEST_F(MalformedInput, Hdf5NonFiniteValues) {
   for (int i = 0; i < 50; ++i) pos[3 * i] = i;
   pos[3 * 7 + 1] = std::numeric_limits<double>::quiet_NaN();
   overwrite_doubles(run, "/frames/000001/position", pos);
-  expect_input_error(run, "/frames/000001 row 7: position (7, nan, 0) is not finite");
+  expect_input_error(run, "nan_pos.frames/000001.h5 row 7: position (7, nan, 0) is not finite");
 
   const std::string vel = write_run("inf_vel.h5");
   std::vector<double> v(150, 0.0);
@@ -153,7 +160,7 @@ TEST_F(MalformedInput, Hdf5NonFiniteValues) {
 
   const std::string t = write_run("nan_time.h5");
   set_double_attr(t, "/frames/000000", "time_since_contact", std::numeric_limits<double>::quiet_NaN());
-  expect_input_error(t, "/frames/000000/@time_since_contact: nan is not finite");
+  expect_input_error(t, "nan_time.frames/000000.h5:/@time_since_contact: nan is not finite");
 
   const std::string sp = write_run("inf_spacing.h5");
   set_double_attr(sp, "/", "spacing", std::numeric_limits<double>::infinity());
@@ -180,7 +187,7 @@ TEST_F(MalformedInput, Hdf5AbsurdMagnitudesAndSizes) {
   // A shape claiming far more data than the file holds must fail before any allocation.
   const std::string huge = write_run("huge.h5");
   replace_dataset(huge, "/frames/000001/id", H5T_STD_I64LE, {hsize_t(1) << 40});
-  expect_input_error(huge, "/frames/000001/id: shape 1099511627776 x 1 does not fit in the file");
+  expect_input_error(huge, "huge.frames/000001.h5:/id: shape 1099511627776 x 1 does not fit in the file");
   if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {  // compressed: beyond any real compression ratio
     const std::string packed = write_run("huge_deflate.h5");
     replace_dataset(packed, "/frames/000001/id", H5T_STD_I64LE, {hsize_t(1) << 36}, true);
@@ -194,15 +201,15 @@ TEST_F(MalformedInput, Hdf5WrongTypesShapesAndIds) {
   for (int i = 0; i < 50; ++i) ids[i] = i;
   ids[30] = 4;
   overwrite_ids(dup, "/frames/000001/id", ids);
-  expect_input_error(dup, "/frames/000001 row 30: duplicate id 4 (also at /frames/000001 row 4)");
+  expect_input_error(dup, "dup.frames/000001.h5 row 30: duplicate id 4 (also at dup.frames/000001.h5 row 4)");
 
   const std::string shape = write_run("shape.h5");
   replace_dataset(shape, "/frames/000001/mass", H5T_IEEE_F64LE, {49});
-  expect_input_error(shape, "/frames/000001/mass: shape 49 (expected 50 x 1)");
+  expect_input_error(shape, "shape.frames/000001.h5:/mass: shape 49 (expected 50 x 1)");
 
   const std::string pos2 = write_run("pos2.h5");
   replace_dataset(pos2, "/frames/000001/position", H5T_IEEE_F64LE, {50, 2});
-  expect_input_error(pos2, "/frames/000001/position: shape 50 x 2 (expected 50 x 3)");
+  expect_input_error(pos2, "pos2.frames/000001.h5:/position: shape 50 x 2 (expected 50 x 3)");
 
   const std::string rank3 = write_run("rank3.h5");
   replace_dataset(rank3, "/frames/000001/position", H5T_IEEE_F64LE, {50, 3, 1});
@@ -213,18 +220,19 @@ TEST_F(MalformedInput, Hdf5WrongTypesShapesAndIds) {
   H5Tset_size(s8, 8);
   replace_dataset(str, "/frames/000001/mass", s8, {50});
   H5Tclose(s8);
-  expect_input_error(str, "/frames/000001/mass: not numeric");
+  expect_input_error(str, "strmass.frames/000001.h5:/mass: not numeric");
 
   const std::string fid = write_run("floatid.h5");
   replace_dataset(fid, "/frames/000001/id", H5T_IEEE_F64LE, {50});
-  expect_input_error(fid, "/frames/000001/id: not numeric");
+  expect_input_error(fid, "floatid.frames/000001.h5:/id: not numeric");
 
   const std::string nomass = write_run("nomass.h5");
   {
-    H5File f(nomass);
-    H5Ldelete(f.id, "/frames/000001/mass", H5P_DEFAULT);
+    std::string ds = "/frames/000001/mass";
+    H5File f(nomass, ds);
+    H5Ldelete(f.id, ds.c_str(), H5P_DEFAULT);
   }
-  expect_input_error(nomass, "/frames/000001/mass: missing dataset");
+  expect_input_error(nomass, "nomass.frames/000001.h5:/mass: missing dataset");
 }
 
 TEST_F(MalformedInput, Hdf5EmptySets) {

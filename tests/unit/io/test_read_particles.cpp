@@ -180,7 +180,7 @@ TEST_F(ReadParticlesTest, BadHdf5IsRejected) {
   EXPECT_THROW(analysis::read_timeseries(foreign), InputError);
 
   expect_input_error(write("fake.h5", "this is no hdf5\n"), "cannot open as HDF5");
-  expect_input_error(write_run("novel.h5", false), "/frames/000001/velocity: missing dataset");
+  expect_input_error(write_run("novel.h5", false), "novel.frames/000001.h5:/velocity: missing dataset");
   ReadOptions opt;
   opt.frame = 5;
   expect_input_error(write_run("ok.h5"), "out of range", opt);

@@ -11,6 +11,7 @@
 #include "analysis/io/read_particles.hpp"
 #include "sim/core/types.hpp"
 #include "sim/io/run_writer.hpp"
+#include "tests/support/run_files.hpp"
 #include "tests/support/tolerance.hpp"
 
 namespace fs = std::filesystem;
@@ -123,7 +124,7 @@ TEST_F(RunWriterTest, RoundTripThroughReaders) {
 
   const auto meta = analysis::read_run_meta(h5.string());
   EXPECT_EQ(meta.dimension, 2);
-  EXPECT_EQ(meta.format_version, 1);
+  EXPECT_EQ(meta.format_version, 2);
   EXPECT_EQ(meta.spacing, 1e-3);
   EXPECT_EQ(meta.smoothing_length, 1.3e-3);
   EXPECT_EQ(meta.seed, 42u);
@@ -133,7 +134,8 @@ TEST_F(RunWriterTest, RoundTripThroughReaders) {
   ASSERT_EQ(meta.frames.size(), 2u);
   for (int k = 0; k < 2; ++k) {
     const Frame f = test_frame(k);
-    EXPECT_EQ(meta.frames[k].group, k == 0 ? "/frames/000000" : "/frames/000001");
+    EXPECT_EQ(meta.frames[k].file, (dir_ / "run.frames" / (k == 0 ? "000000.h5" : "000001.h5")).string());
+    EXPECT_EQ(meta.frames[k].group, "");
     EXPECT_EQ(meta.frames[k].time, f.time);
     EXPECT_EQ(meta.frames[k].time_since_contact, f.time_since_contact);
     EXPECT_EQ(meta.frames[k].step, f.step);
@@ -197,11 +199,11 @@ TEST_F(RunWriterTest, XdmfIndexesTheFrames) {
   EXPECT_NE(x.find("CollectionType=\"Temporal\""), std::string::npos);
   EXPECT_EQ(count(x, "TopologyType=\"Polyvertex\""), 2u);
   EXPECT_EQ(count(x, "<Time Value="), 2u);
-  for (const char* path :
-       {"/frames/000000/position", "/frames/000001/position", "/frames/000001/velocity", "/frames/000001/id",
-        "/frames/000001/mass", "/frames/000001/damage", "/frames/000001/stress"})
-    EXPECT_NE(x.find(std::string("impact.h5:") + path), std::string::npos) << path;
-  EXPECT_EQ(x.find(dir_.string()), std::string::npos) << "the .h5 must be referenced by a relative name";
+  for (const char* path : {"000000.h5:/position", "000001.h5:/position", "000001.h5:/velocity",
+                           "000001.h5:/id", "000001.h5:/mass", "000001.h5:/damage", "000001.h5:/stress"})
+    EXPECT_NE(x.find(std::string("impact.frames/") + path), std::string::npos) << path;
+  EXPECT_EQ(x.find(dir_.string()), std::string::npos)
+      << "the frame files must be referenced by relative names";
   EXPECT_NE(x.find("AttributeType=\"Tensor6\""), std::string::npos);
   EXPECT_NE(x.find("AttributeType=\"Vector\""), std::string::npos);
   EXPECT_NE(x.find("Dimensions=\"3 6\""), std::string::npos);
@@ -229,7 +231,7 @@ TEST_F(RunWriterTest, NonFiniteFrameIsRefusedAndNothingWritten) {
   w.close();
   const auto meta = analysis::read_run_meta(h5.string());
   ASSERT_EQ(meta.frames.size(), 2u);
-  EXPECT_EQ(meta.frames[1].group, "/frames/000001");
+  EXPECT_EQ(meta.frames[1].file, testing_support::frame_file(h5, 1).string());
   EXPECT_EQ(count(slurp(dir_ / "run.xdmf"), "TopologyType=\"Polyvertex\""), 2u);
 }
 
@@ -259,9 +261,9 @@ TEST_F(RunWriterTest, TimeSeriesColumnsAreFixedByTheFirstRow) {
   auto nan_row = test_row(1);
   nan_row[3].second = std::nan("");
   EXPECT_THROW(w.append_timeseries(nan_row), OutputError);
-  // More than one write block, read back while the writer is still open.
+  // Many rows, read back while the writer is still open: they are in the frame file written next.
   for (int r = 1; r < 600; ++r) w.append_timeseries(test_row(r));
-  w.flush();
+  w.write_frame(test_frame(0));
   const auto ts = analysis::read_timeseries(h5.string());
   ASSERT_EQ(ts.columns.at("kinetic_energy").size(), 600u);
   EXPECT_EQ(ts.columns.at("kinetic_energy")[599], 0.5 * 599);
@@ -320,5 +322,5 @@ TEST_F(RunWriterTest, FailedCreationLeavesNoStagingFile) {
   }
   std::vector<std::string> left;
   for (const auto& entry : fs::directory_iterator(dir_)) left.push_back(entry.path().filename().string());
-  EXPECT_EQ(left, std::vector<std::string>{"run.h5"});
+  EXPECT_EQ(left, std::vector<std::string>{"run.h5"});  // no staging file, no frames folder
 }

@@ -257,6 +257,12 @@ TEST(Health, StoppedRunWritesTheLastGoodFrameAndNoNaN) {
   const auto ts = analysis::read_timeseries((dir / "unstable.h5").string());
   for (const auto& [name, col] : ts.columns)
     for (double v : col) ASSERT_TRUE(std::isfinite(v)) << name;
+  // The end record names the check that stopped the run.
+  const auto end = analysis::read_run_end((dir / "unstable.h5").string());
+  EXPECT_TRUE(end.recorded);
+  EXPECT_EQ(end.status, "stopped");
+  EXPECT_EQ(end.reason, s.stopped->check);
+  EXPECT_NE(end.summary().find("stopped by the health check '" + s.stopped->check + "'"), std::string::npos);
   fs::remove_all(dir);
 }
 
