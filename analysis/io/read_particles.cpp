@@ -329,7 +329,13 @@ class H5In {
     return names;
   }
 
-  bool exists(const std::string& path) const { return H5Lexists(file_, path.c_str(), H5P_DEFAULT) > 0; }
+  // Absent or present; a link that cannot be looked up (a damaged header: checksum mismatch) is
+  // an error, not an absent dataset.
+  bool exists(const std::string& path) const {
+    const htri_t e = H5Lexists(file_, path.c_str(), H5P_DEFAULT);
+    if (e < 0) fail(path, "cannot look it up: " + hdf5_reason());
+    return e > 0;
+  }
 
   // Reads every dataset directly under the root (all of a frame's fields, also those the analysis
   // does not use), so that their checksums are checked: a frame file with any damaged field is
@@ -548,7 +554,7 @@ class RunFile {
 
   RunEndRecord end_record() const {
     RunEndRecord r;
-    r.format_version = format_version_;
+    r.format_version = frame_file_ ? 0 : format_version_;  // a frame file alone: not known
     if (format_version_ == 1 || frame_file_) return r;
     const auto path = sim::io::end_record_path(head_.path());
     std::error_code ec;
@@ -968,6 +974,7 @@ RunEndRecord read_run_end(const std::string& h5_path) {
 }
 
 std::string RunEndRecord::summary() const {
+  if (format_version == 0) return "not known (a frame file read on its own)";
   if (format_version == 1) return "not recorded (a run file of format 1 has no end record)";
   if (!recorded) return "unfinished: no end record (the run was killed, or is still running)";
   if (status == "completed") return fmt::format("completed at t = {:.4g} ms (step {})", time * 1e3, step);

@@ -64,7 +64,7 @@ RunMeta read_run_meta(const std::string& h5_path);
 
 /// How a run ended, from its end record RUN.end.h5 (docs/file-format.md).
 struct RunEndRecord {
-  int format_version = 0;  ///< of the run; format 1 has no end record
+  int format_version = 0;  ///< of the run; format 1 has no end record; 0: a frame file read alone
   bool recorded = false;   ///< false: no end record (killed, still running, or format 1)
   std::string status;      ///< "completed", "stopped" (a health check), "interrupted" (a signal)
   std::string reason;      ///< the health check or the signal, e.g. "energy_growth", "SIGTERM"

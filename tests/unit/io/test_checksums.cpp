@@ -308,3 +308,28 @@ TEST(FormatOne, StillReadsAndSaysOnceThatItCarriesNoChecksums) {
       << "said more than once: " << said;
   fs::remove_all(dir);
 }
+
+// The committed fuzz corpus of truncated and bit-flipped copies of a real frame file: each is
+// refused with an InputError or (the intact copy) read; none crashes the reader.
+TEST(FuzzCorpus, DamagedFrameFilesAreRefusedCleanly) {
+  const fs::path dir = fs::path(SPHFRAC_SOURCE_DIR) / "fuzz" / "seeds" / "hdf5";
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string path = entry.path().string(), name = entry.path().filename().string();
+    ++files;
+    try {
+      const auto p = analysis::read_particles(path);
+      EXPECT_EQ(name, "frame.h5") << "a damaged copy read without an error";
+      EXPECT_GT(p.size(), 0u);
+    } catch (const analysis::InputError& e) {
+      EXPECT_NE(name, "frame.h5") << e.what();
+      if (name.find("flip") != std::string::npos) {  // metadata or data: the checksums catch every one
+        EXPECT_NE(std::string(e.what()).find("checksum mismatch"), std::string::npos)
+            << name << ": " << e.what();
+      }
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << name << ": wrong exception type: " << e.what();
+    }
+  }
+  EXPECT_GE(files, 8);
+}
