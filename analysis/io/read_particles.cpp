@@ -450,7 +450,9 @@ class RunFile {
     if (format_version_ == 1) note_no_checksums(head_.path());
   }
 
-  RunMeta meta() const {
+  // `frame_attributes` false: the frames' files only, without opening them (their times, steps
+  // stay 0), for a reader that picks a frame by index and opens that one alone.
+  RunMeta meta(bool frame_attributes = true) const {
     const hid_t f = head_.id();
     RunMeta m;
     m.format_version = format_version_;
@@ -478,23 +480,31 @@ class RunFile {
     std::size_t expected = 0;
     for (const auto& [k, file] : sim::io::list_frame_files(head_.path())) {
       if (k != expected)
-        throw InputError(
-            file.string(), "",
-            fmt::format("frame {} is missing before this one (a frame file was removed)", expected));
-      const H5In frame(file.string(), head_.path(), frame_label(file));
-      m.frames.push_back(frame_meta(frame, "", static_cast<std::int64_t>(k)));
+        head_.fail(frame_label(file),
+                   fmt::format("frame {} is missing before this one (a frame file was removed)", expected));
+      if (frame_attributes) {
+        const H5In frame(file.string(), head_.path(), frame_label(file));
+        m.frames.push_back(frame_meta(frame, "", static_cast<std::int64_t>(k)));
+      } else {
+        m.frames.push_back({file.string(), "", 0.0, 0.0, 0});
+      }
       ++expected;
     }
     return m;
   }
 
   ParticleSet particles(const ReadOptions& opt) const {
-    const RunMeta m = meta();
+    // Only a choice by time needs every frame's time; by index, only the chosen frame is opened.
+    const bool by_time = opt.time.has_value();
+    const RunMeta m = meta(by_time);
     std::vector<double> times;
     for (const FrameMeta& f : m.frames) times.push_back(f.time_since_contact);
-    const FrameMeta& f = m.frames[choose_snapshot(head_.path(), m.frames.size(), times, opt)];
+    const std::size_t k =
+        choose_snapshot(head_.path(), m.frames.size(), by_time ? times : std::vector<double>{}, opt);
+    FrameMeta f = m.frames[k];
     std::optional<H5In> frame;
     if (f.file != head_.path()) frame.emplace(f.file, head_.path(), frame_label(f.file));
+    if (!by_time && frame) f = frame_meta(*frame, "", static_cast<std::int64_t>(k));
     const H5In& in = frame ? *frame : head_;
     const std::string& g = f.group;
     ParticleSet p;
@@ -543,7 +553,7 @@ class RunFile {
       read_rows(head_, ts, false);
       return ts;
     }
-    for (const FrameMeta& f : meta().frames)
+    for (const FrameMeta& f : meta(false).frames)
       read_rows(H5In(f.file, head_.path(), frame_label(f.file)), ts, false);
     const auto end = sim::io::end_record_path(head_.path());
     std::error_code ec;
@@ -965,8 +975,8 @@ RunTimeSeries read_timeseries(const std::string& h5_path) {
   return guarded(h5_path, [&] { return RunFile(h5_path).timeseries(); });
 }
 
-RunMeta read_run_meta(const std::string& h5_path) {
-  return guarded(h5_path, [&] { return RunFile(h5_path).meta(); });
+RunMeta read_run_meta(const std::string& h5_path, bool frame_attributes) {
+  return guarded(h5_path, [&] { return RunFile(h5_path).meta(frame_attributes); });
 }
 
 RunEndRecord read_run_end(const std::string& h5_path) {

@@ -60,7 +60,9 @@ struct RunMeta {
   int format_version = 0;
   std::vector<FrameMeta> frames;
 };
-RunMeta read_run_meta(const std::string& h5_path);
+/// `frame_attributes` false: each frame's `file` only (time, step 0), without opening the frame
+/// files (format 2: one open per frame, about 0.4 ms each).
+RunMeta read_run_meta(const std::string& h5_path, bool frame_attributes = true);
 
 /// How a run ended, from its end record RUN.end.h5 (docs/file-format.md).
 struct RunEndRecord {

@@ -21,7 +21,7 @@ LoadedSnapshot load_snapshot(const std::string& path, const ReadOptions& read,
   out.provenance.selection = selection(read);
   const bool ours = detect_format(path) == InputFormat::kSphfracHdf5;
   if (ours) {
-    const RunMeta meta = read_run_meta(path);
+    const RunMeta meta = read_run_meta(path, false);  // provenance only: no frame file opened
     out.provenance.scene_file = meta.scene_file;
     out.provenance.version = meta.version;
     out.provenance.seed = meta.seed;

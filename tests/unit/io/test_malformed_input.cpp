@@ -160,7 +160,11 @@ TEST_F(MalformedInput, Hdf5NonFiniteValues) {
 
   const std::string t = write_run("nan_time.h5");
   set_double_attr(t, "/frames/000000", "time_since_contact", std::numeric_limits<double>::quiet_NaN());
-  expect_input_error(t, "nan_time.frames/000000.h5:/@time_since_contact: nan is not finite");
+  // Found when that frame is read (by index only the chosen frame file is opened), or listed.
+  ReadOptions first;
+  first.frame = 0;
+  expect_input_error(t, "nan_time.frames/000000.h5:/@time_since_contact: nan is not finite", first);
+  EXPECT_THROW(analysis::read_run_meta(t), InputError);
 
   const std::string sp = write_run("inf_spacing.h5");
   set_double_attr(sp, "/", "spacing", std::numeric_limits<double>::infinity());
