@@ -25,7 +25,7 @@ set_tests_properties(kill_during_frame_writes_long PROPERTIES LABELS kill_long T
 # suite runs two): `ctest -L load`.
 add_test(NAME concurrent_runs_8 COMMAND sphfrac_tests --gtest_filter=CliConcurrent.RunsAtOnceEqualTheRunAlone)
 set_tests_properties(concurrent_runs_8 PROPERTIES LABELS load TIMEOUT 1800
-                     ENVIRONMENT "OMP_NUM_THREADS=1;SPHFRAC_CONCURRENT_RUNS=8")
+                     ENVIRONMENT "OMP_NUM_THREADS=2;SPHFRAC_CONCURRENT_RUNS=8;SPHFRAC_CONCURRENT_PARTICLES=2029")
 
 # Slow validation runs: `ctest -L validation` (see README).
 file(GLOB_RECURSE VALIDATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
@@ -42,3 +42,13 @@ add_test(NAME stability_table
          COMMAND sphfrac stability ${PROJECT_SOURCE_DIR}/cases/stability/expected.toml -o ${CMAKE_BINARY_DIR}/stability -q)
 # One thread: on a loaded two-core machine OpenMP spin-waiting made the 7,850-particle scene 5x slower.
 set_tests_properties(stability_table PROPERTIES LABELS stability TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# ParaView's XDMF reader opens a run's index (when pvbatch is installed: Debian's paraview and
+# python3-paraview): `ctest -L paraview`.
+find_program(SPHFRAC_PVBATCH pvbatch)
+if(SPHFRAC_PVBATCH)
+  add_test(NAME paraview_reads_the_xdmf
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/read_xdmf.sh $<TARGET_FILE:sphfrac> ${SPHFRAC_PVBATCH}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(paraview_reads_the_xdmf PROPERTIES LABELS paraview TIMEOUT 300)
+endif()

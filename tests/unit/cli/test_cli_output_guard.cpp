@@ -202,15 +202,19 @@ TEST_F(CliOutputGuard, TheEndRecordSaysARunCompleted) {
 }
 
 // Runs started at once, each into its own folder, each equal the same run made alone, bit for bit
-// (frames and time series). SPHFRAC_CONCURRENT_RUNS sets how many (default 2; `ctest -L load`: 8).
+// (frames and time series). SPHFRAC_CONCURRENT_RUNS sets how many (default 2; `ctest -L load`: 8),
+// SPHFRAC_CONCURRENT_PARTICLES the disc's particles (default 300; `ctest -L load`: the paper's
+// 2,029, where the thread tuner chooses between 1 and 2 threads step by step).
 TEST(CliConcurrent, RunsAtOnceEqualTheRunAlone) {
   const fs::path dir = fs::temp_directory_path() / ("sphfrac_concurrent_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const char* env = std::getenv("SPHFRAC_CONCURRENT_RUNS");
   const int n = env ? std::max(2, std::atoi(env)) : 2;
+  const char* particles = std::getenv("SPHFRAC_CONCURRENT_PARTICLES");
   auto args = [&](const fs::path& out) {
     auto a = disc_args(out, "1.5e-4");
+    a[6] = std::string("target_count=") + (particles ? particles : "300");
     a.insert(a.end(), {"--threads", "0"});
     return a;
   };

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# ctest -L paraview: a small run, then ParaView's XDMF reader on its index (tests/paraview/read_xdmf.py).
+set -euo pipefail
+sphfrac=$1 pvbatch=$2 source=$3
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+"$sphfrac" run "$source/cases/paper/disc.toml" -o "$dir" -q --set target_count=300 --set time.end=1e-4 \
+  --set output.every=2e-5 --checkpoint-every -1 > /dev/null
+frames=$(ls "$dir/disc.frames" | grep -c '^[0-9]*\.h5$')
+"$pvbatch" "$source/tests/paraview/read_xdmf.py" "$dir/disc.xdmf" "$frames" 300
