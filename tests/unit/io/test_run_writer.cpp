@@ -324,3 +324,57 @@ TEST_F(RunWriterTest, FailedCreationLeavesNoStagingFile) {
   for (const auto& entry : fs::directory_iterator(dir_)) left.push_back(entry.path().filename().string());
   EXPECT_EQ(left, std::vector<std::string>{"run.h5"});  // no staging file, no frames folder
 }
+
+// The end record says how the run ended and holds the rows recorded after the last frame; the
+// time series is the frames' rows, then the end record's.
+TEST_F(RunWriterTest, EndRecordHoldsTheRowsAfterTheLastFrame) {
+  const fs::path h5 = dir_ / "run.h5";
+  {
+    RunWriter w(h5, test_info());
+    w.append_timeseries(test_row(0));
+    w.write_frame(test_frame(0));
+    w.append_timeseries(test_row(1));
+    w.append_timeseries(test_row(2));
+    EXPECT_EQ(analysis::read_timeseries(h5.string()).columns.at("time").size(), 1u);  // not yet
+    EXPECT_FALSE(analysis::read_run_end(h5.string()).recorded);
+    w.finish({"stopped", "energy_growth", "energy grew", 2e-7, 2});
+  }
+  const auto end = analysis::read_run_end(h5.string());
+  EXPECT_TRUE(end.recorded);
+  EXPECT_EQ(end.status, "stopped");
+  EXPECT_EQ(end.reason, "energy_growth");
+  EXPECT_EQ(end.step, 2);
+  const auto ts = analysis::read_timeseries(h5.string());
+  ASSERT_EQ(ts.columns.at("time").size(), 3u);
+  EXPECT_EQ(ts.columns.at("kinetic_energy")[2], 1.0);
+}
+
+// A resumed run keeps the frames before the checkpoint, removes those after it, carries the
+// pending rows into its next frame, and its index lists the kept and the new frames.
+TEST_F(RunWriterTest, ReopenKeepsTheFramesBeforeTheCheckpointOnly) {
+  const fs::path h5 = dir_ / "run.h5";
+  {
+    RunWriter w(h5, test_info());
+    for (int k = 0; k < 4; ++k) {
+      w.append_timeseries(test_row(k));
+      w.write_frame(test_frame(k));
+    }
+  }
+  sim::io::PendingRows pending{{"time", "dt", "dt_limiter", "kinetic_energy"},
+                               {{9e-7}, {1e-7}, {1.0}, {4.5}}};
+  {
+    RunWriter w = RunWriter::reopen(h5, 2, pending);
+    EXPECT_EQ(w.frames(), 2u);
+    EXPECT_FALSE(fs::exists(testing_support::frame_file(h5, 2)));
+    EXPECT_FALSE(fs::exists(testing_support::frame_file(h5, 3)));
+    w.write_frame(test_frame(5));
+    w.finish({"completed", "", "", 6e-6, 500});
+  }
+  const auto meta = analysis::read_run_meta(h5.string());
+  ASSERT_EQ(meta.frames.size(), 3u);
+  EXPECT_EQ(meta.frames[2].step, test_frame(5).step);
+  const auto ts = analysis::read_timeseries(h5.string());
+  ASSERT_EQ(ts.columns.at("time").size(), 3u);  // rows of frames 0 and 1, then the pending one
+  EXPECT_EQ(ts.columns.at("kinetic_energy")[2], 4.5);
+  EXPECT_EQ(count(slurp(dir_ / "run.xdmf"), "TopologyType=\"Polyvertex\""), 3u);
+}
