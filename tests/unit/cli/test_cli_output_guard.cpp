@@ -238,3 +238,38 @@ TEST(CliConcurrent, RunsAtOnceEqualTheRunAlone) {
   }
   fs::remove_all(dir);
 }
+
+// How the run ended heads analyze's output, report.md and summary.json; compare refuses a run that
+// did not complete unless --allow-unfinished, and marks it.
+TEST_F(CliOutputGuard, ReportsSayHowTheRunEndedAndCompareRefusesAnUnfinishedRun) {
+  const fs::path out = dir_ / "out", log = dir_ / "log.txt", h5 = out / "disc.h5";
+  const pid_t pid = spawn(disc_args(out, "2e-2"), log);
+  ASSERT_TRUE(wait_for_file(out / "disc.frames" / "000002.h5")) << testing_support::read_bytes(log);
+  ::kill(pid, SIGTERM);
+  ASSERT_EQ(wait_for(pid), 128 + SIGTERM) << testing_support::read_bytes(log);
+
+  const Result analyze = run({"analyze", h5.string(), "-o", (dir_ / "an").string(), "--no-plots"}, log);
+  ASSERT_EQ(analyze.code, 0) << analyze.output;
+  EXPECT_EQ(
+      analyze.output.find("sphfrac analyze: " + h5.string() + ": how the run ended: interrupted by SIGTERM"),
+      0u)
+      << analyze.output;
+  const std::string report = testing_support::read_bytes(dir_ / "an" / "report.md");
+  EXPECT_NE(report.find("**The run did not complete.** How the run ended: interrupted by SIGTERM"),
+            std::string::npos)
+      << report.substr(0, 400);
+  const std::string summary = testing_support::read_bytes(dir_ / "an" / "summary.json");
+  EXPECT_NE(summary.find("\"run_end\""), std::string::npos);
+  EXPECT_NE(summary.find("interrupted by SIGTERM"), std::string::npos);
+
+  const Result refused = run({"compare", h5.string(), "-o", (dir_ / "cmp").string(), "--no-plots"}, log);
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("did not complete"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("--allow-unfinished"), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(dir_ / "cmp" / "comparison.md"));
+  const Result allowed =
+      run({"compare", h5.string(), "-o", (dir_ / "cmp").string(), "--no-plots", "--allow-unfinished"}, log);
+  EXPECT_EQ(allowed.code, 0) << allowed.output;
+  EXPECT_NE(testing_support::read_bytes(dir_ / "cmp" / "comparison.md").find("**unfinished**"),
+            std::string::npos);
+}
