@@ -62,6 +62,9 @@ ExitCode run(AnalyzeArgs& a) {
     }
     read.damage_column = a.damage_column;
     const auto loaded = analysis::load_snapshot(a.input, read, a.initial_speed, a.options.impact_direction);
+    if (!loaded.provenance.run_end.empty())
+      std::cout << "sphfrac analyze: " << a.input << ": how the run ended: " << loaded.provenance.run_end
+                << "\n";
     const std::filesystem::path out =
         a.out.empty() ? beside(a.input, "-analysis") : std::filesystem::path(a.out);
     if (const std::string why = prepare_output_dir(out); !why.empty()) {

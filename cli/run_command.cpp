@@ -48,6 +48,7 @@ struct RunArgs {
   int threads = 0;
   std::optional<double> memory_limit;  ///< bytes; default: the memory available
   bool ignore_memory_estimate = false;
+  bool overwrite = false;
 };
 
 void print_progress(const sim::RunProgress& p) {
@@ -86,6 +87,9 @@ void write_summary_json(const std::string& path, const sim::Scene& scene, const 
       {"limiter_steps", limiters},
       {"energy_dissipated", -s.energy_drift},  // (E_0 + W_contact - E_end) / E_0
       {"interrupted", s.interrupted},
+      {"ended", s.stopped       ? "stopped"
+                : s.interrupted ? "interrupted"
+                                : "completed"},
   };
   std::ofstream out(path);
   out << j.dump(2) << "\n";
@@ -153,6 +157,9 @@ int run_command(const RunArgs& a) {
   opt.threads = a.threads;
   install_stop_handlers();
   opt.stop_requested = [] { return g_stop_signal != 0; };
+  opt.stop_reason = [] { return std::string(g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM"); };
+  opt.overwrite_unfinished = a.overwrite;
+  opt.on_note = [](const std::string& note) { std::cerr << "sphfrac run: note: " << note << "\n"; };
   const bool tty = isatty(fileno(stderr));
   if (tty && !a.quiet) opt.on_progress = print_progress;
   try {
@@ -233,6 +240,10 @@ void register_run(CLI::App& app, ExitCode& code) {
          "Continue the run RUN.h5 from its restart data RUN.restart.h5 (same final state, bit for bit)")
       ->excludes("--set")
       ->excludes("--output");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Start the scene again even where an unfinished run left restart data (deletes it; "
+                "without this flag such a run is refused: continue it with --resume)")
+      ->excludes("--resume");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
                   "Write restart data at the start and every this many wall seconds (0: every step; "
                   "negative: only when stopped by SIGINT/SIGTERM)")

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "analysis/io/input_error.hpp"
+#include "analysis/io/read_particles.hpp"
 #include "analysis/report/snapshot_pictures.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_path.hpp"
@@ -32,6 +33,9 @@ void register_snapshots(CLI::App& app, ExitCode& code) {
         code = 2;
         return;
       }
+      if (analysis::detect_format(args->input) == analysis::InputFormat::kSphfracHdf5)
+        std::cout << "sphfrac snapshots: " << args->input
+                  << ": how the run ended: " << analysis::read_run_end(args->input).summary() << "\n";
       const auto files = analysis::write_snapshot_pictures(args->input, out, args->options);
       std::cout << "sphfrac snapshots: wrote " << files.size() << " pictures to " << out << "\n";
       code = 0;

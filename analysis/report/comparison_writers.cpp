@@ -55,7 +55,9 @@ void write_md(std::ostream& o, const std::vector<ComparedRun>& runs, const std::
       << (r.paper
               ? "the paper's " + r.paper->name + " (its scene says paper_case = \"" + r.paper->name + "\")"
               : std::string("no paper case (its scene names none)"))
-      << "; crack rows at " << (r.cracks ? r.cracks_when : std::string("no snapshot")) << "\n";
+      << "; crack rows at " << (r.cracks ? r.cracks_when : std::string("no snapshot"));
+    if (!p.run_end.empty()) o << "; " << (p.run_unfinished ? "**unfinished**: " : "the run ") << p.run_end;
+    o << "\n";
   }
   o << "\n| quantity |";
   std::string rule = "|---|";

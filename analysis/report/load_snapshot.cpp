@@ -23,13 +23,16 @@ LoadedSnapshot load_snapshot(const std::string& path, const ReadOptions& read,
   out.provenance.selection = selection(read);
   const bool ours = detect_format(path) == InputFormat::kSphfracHdf5;
   if (ours) {
-    const RunMeta meta = read_run_meta(path);
+    const RunMeta meta = read_run_meta(path, false);  // provenance only: no frame file opened
     out.provenance.scene_file = meta.scene_file;
     out.provenance.version = meta.version;
     out.provenance.seed = meta.seed;
     const SceneFacts facts = scene_facts(meta.scene_toml);
     out.provenance.flaw_mode = facts.flaw_mode;
     out.provenance.paper_case = facts.paper_case;
+    const RunEndRecord end = read_run_end(path);
+    out.provenance.run_end = end.summary();
+    out.provenance.run_unfinished = end.format_version >= 2 && !end.completed();
     out.history = run_history(read_timeseries(path), path);
   }
   if (initial_speed) {
