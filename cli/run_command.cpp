@@ -73,6 +73,7 @@ void write_summary_json(const std::string& path, const sim::Scene& scene, const 
       {"version", sim::version_string()},
       {"particles", s.particles},
       {"steps", s.steps},
+      {"steps_this_run", s.steps_made()},
       {"frames", s.frames},
       {"physical_time", s.physical_time},
       {"wall_seconds", s.wall_seconds},
@@ -169,11 +170,13 @@ int run_command(const RunArgs& a) {
                                *s.resumed_from * 1e3);
     if (tty && !a.quiet) std::fprintf(stderr, "\n");
     std::cout << fmt::format(
-        "{}: {} particles, {} steps to t = {:.4g} ms in {:.2f} s wall ({:.3g} particle-steps/s)\n"
+        "{}: {} particles, {} steps{} to t = {:.4g} ms in {:.2f} s wall ({:.3g} particle-steps/s)\n"
         "  energy dissipated (E_0 + W_contact - E_end)/E_0 = {:+.3e} (viscosity, damage); min dt {:.3e} s "
         "({})\n",
-        scene.source, s.particles, s.steps, s.physical_time * 1e3, s.wall_seconds,
-        s.particles * static_cast<double>(s.steps) / std::max(s.wall_seconds, 1e-9), -s.energy_drift,
+        scene.source, s.particles, s.steps,
+        s.steps_at_start ? fmt::format(" ({} of them in this run)", s.steps_made()) : std::string(),
+        s.physical_time * 1e3, s.wall_seconds,
+        s.particles * static_cast<double>(s.steps_made()) / std::max(s.wall_seconds, 1e-9), -s.energy_drift,
         s.min_dt, s.min_dt_limiter);
     std::string limiters;
     for (const auto& [name, n] : s.limiter_steps) limiters += fmt::format(" {} {},", name, n);
@@ -184,7 +187,7 @@ int run_command(const RunArgs& a) {
       parts += fmt::format(" {} {:.0f} %,", name, 100 * seconds / std::max(s.wall_seconds, 1e-9));
     if (!parts.empty()) parts.pop_back();
     std::cout << "  wall time by part:" << parts << " (the rest: output and diagnostics)\n";
-    const double per_step = s.step_seconds / std::max<double>(1, s.steps);
+    const double per_step = s.step_seconds / std::max<double>(1, s.steps_made());
     const double per_frame = s.frame_seconds / std::max(1, s.frames);
     std::cout << fmt::format(
         "  wall time: start-up {:.3f} s, steps {:.3f} s ({:.3g} ms a step, health checks {:.0f} %), frames "
@@ -192,10 +195,11 @@ int run_command(const RunArgs& a) {
         s.setup_seconds, s.step_seconds, 1e3 * per_step,
         100 * s.health_seconds / std::max(s.step_seconds, 1e-9), s.frame_seconds, 1e3 * per_frame,
         per_frame / std::max(per_step, 1e-12), s.row_seconds, s.checkpoint_seconds);
-    std::cout << fmt::format("  threads: {} of the steps on {} threads, the rest on one ({})\n",
-                             fmt::format("{:.0f} %", 100.0 * s.parallel_steps / std::max<double>(1, s.steps)),
-                             a.threads > 0 ? a.threads : omp_get_max_threads(),
-                             a.threads > 0 ? "--threads" : "measured step by step: the faster count");
+    std::cout << fmt::format(
+        "  threads: {} of the steps on {} threads, the rest on one ({})\n",
+        fmt::format("{:.0f} %", 100.0 * s.parallel_steps / std::max<double>(1, s.steps_made())),
+        a.threads > 0 ? a.threads : omp_get_max_threads(),
+        a.threads > 0 ? "--threads" : "measured step by step: the faster count");
     if (s.first_contact)
       std::cout << fmt::format(
           "  first plate contact at t = {:.4g} ms; max penetration {:.3g} of the spacing\n",

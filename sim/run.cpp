@@ -185,6 +185,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   auto contact_time = [&]() { return plate && plate->first_contact() ? *plate->first_contact() : 0.0; };
 
   RunSummary s;
+  s.steps_at_start = solver->steps();  // a resumed run's earlier steps (0 for a new run)
   s.setup_seconds = setup_seconds;
   s.particles = solver->particles().size();
   s.initial_energy = solver->initial_energy();

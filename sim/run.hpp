@@ -55,9 +55,12 @@ struct RunStop {
 };
 
 struct RunSummary {
+  /// The steps this run made itself (throughput counts these, not a resumed run's earlier ones).
+  std::int64_t steps_made() const { return steps - steps_at_start; }
   std::filesystem::path h5, xdmf;
   std::size_t particles = 0;
-  std::int64_t steps = 0;
+  std::int64_t steps = 0;  ///< the solver's step count at the end (a resumed run's include the earlier ones)
+  std::int64_t steps_at_start = 0;  ///< the count this run started from (0, or the restart data's)
   int frames = 0;
   double wall_seconds = 0;
   double health_seconds = 0;  ///< of step_seconds: the solver's health checks and last-good copy

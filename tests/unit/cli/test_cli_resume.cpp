@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -174,7 +175,16 @@ TEST_F(CliResume, SigtermStopThenResumeEndsBitForBit) {
   ASSERT_EQ(code, 128 + SIGTERM) << read_text(log);
   ASSERT_TRUE(fs::exists(dir() / "disc.restart.h5"));
   EXPECT_EQ(run({"run", "--resume", (dir() / "disc.h5").string(), "-q"}, log), 0) << read_text(log);
-  EXPECT_NE(read_text(log).find("resumed from its restart data"), std::string::npos);
+  const std::string resumed = read_text(log);
+  EXPECT_NE(resumed.find("resumed from its restart data"), std::string::npos);
+  // Its throughput counts the steps it made, not the steps before the stop: "N steps (M of them in
+  // this run)" with 0 < M < N.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(resumed, m, std::regex(R"((\d+) steps \((\d+) of them in this run\))")))
+      << resumed;
+  const long total = std::stol(m[1]), made = std::stol(m[2]);
+  EXPECT_GT(made, 0);
+  EXPECT_LT(made, total);
   // The stop wrote an extra row and frame for the user; the resumed run replaced them.
   const std::string final_frame = last_frame(ref);
   EXPECT_EQ(last_frame(dir() / "disc.h5"), final_frame);
