@@ -19,12 +19,15 @@
 
 #include "analysis/io/read_particles.hpp"
 #include "sim/io/run_layout.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/run_files.hpp"
 #include "tests/support/temp_dir_test.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
+using testing_support::spawn;
+using testing_support::wait_for;
 
 const std::string kScene = std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml";
 
@@ -40,27 +43,6 @@ std::vector<std::string> disc_args(const fs::path& out, const std::string& end =
           "time.end=" + end,
           "--checkpoint-every",
           "-1"};
-}
-
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  std::fflush(stdout);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::freopen(log.c_str(), "a", stdout);
-    std::freopen(log.c_str(), "a", stderr);
-    std::vector<char*> argv{const_cast<char*>(SPHFRAC_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(SPHFRAC_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
 struct Result {
