@@ -54,7 +54,8 @@ ExitCode run(ConvergeArgs& a) {
   try {
     for (const auto& e : a.exact) {
       const auto eq = e.find('=');
-      if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--exact wants key=value, got " + e);
+      if (eq == std::string::npos || eq == 0)
+        throw std::invalid_argument("--exact wants key=value, got " + e);
       std::size_t used = 0;
       const std::string v = e.substr(eq + 1);
       const double x = std::stod(v, &used);
@@ -69,8 +70,9 @@ ExitCode run(ConvergeArgs& a) {
   if (!a.quiet) o.log = [](const std::string& line) { std::cerr << "sphfrac converge: " << line << "\n"; };
   try {
     const auto r = study::run_convergence(o);
-    std::cout << fmt::format("sphfrac converge: {} resolutions, {} runs made, {} reused, {} stopped; wrote {}\n",
-                             r.study.levels.size(), r.runs_made, r.runs_reused, r.runs_failed, r.report.string());
+    std::cout << fmt::format(
+        "sphfrac converge: {} resolutions, {} runs made, {} reused, {} stopped; wrote {}\n",
+        r.study.levels.size(), r.runs_made, r.runs_reused, r.runs_failed, r.report.string());
     return r.runs_failed > 0 ? 1 : 0;
   } catch (const std::invalid_argument& e) {
     std::cerr << "sphfrac converge: bad option: " << e.what() << "\n";
@@ -104,11 +106,13 @@ void register_converge(CLI::App& app, ExitCode& code) {
   auto* sp = cmd->add_option("--spacings", o.spacings, "particle spacings (m), comma separated")
                  ->delimiter(',')
                  ->check(CLI::PositiveNumber);
-  auto* ct = cmd->add_option("--counts", o.counts, "particle counts in the first body (target_count), comma separated")
+  auto* ct = cmd->add_option("--counts", o.counts,
+                             "particle counts in the first body (target_count), comma separated")
                  ->delimiter(',')
                  ->check(CLI::PositiveNumber);
   sp->excludes(ct);
-  cmd->add_option("--seeds", o.seeds, "seeds per resolution (weibull flaw mode ensembles); default: the scene's")
+  cmd->add_option("--seeds", o.seeds,
+                  "seeds per resolution (weibull flaw mode ensembles); default: the scene's")
       ->delimiter(',');
   cmd->add_option("-o,--out,--output", o.out, "output directory (runs go to DIR/runs)")
       ->capture_default_str();
@@ -121,7 +125,8 @@ void register_converge(CLI::App& app, ExitCode& code) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--min-particles", o.analysis.min_fragment_particles, "particles a counted fragment needs")
       ->capture_default_str();
-  cmd->add_flag("--no-plots", [&o](std::int64_t) { o.plots = false; }, "skip the PNG plots");
+  cmd->add_flag(
+      "--no-plots", [&o](std::int64_t) { o.plots = false; }, "skip the PNG plots");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress lines");
   cmd->callback([args, &code] { code = run(*args); });
 }

@@ -17,14 +17,18 @@ void register_snapshots(CLI::App& app, ExitCode& code) {
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
-      "snapshots", "PNG pictures of a run coloured by von Mises stress, damage and speed (paper Figs. 1-3, 5)");
+      "snapshots",
+      "PNG pictures of a run coloured by von Mises stress, damage and speed (paper Figs. 1-3, 5)");
   cmd->add_option("run", args->input, "run file (.h5)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--times", args->options.times, "times since first contact (s), comma separated; default: last")
+  cmd->add_option("--times", args->options.times,
+                  "times since first contact (s), comma separated; default: last")
       ->delimiter(',');
   cmd->add_option("-o,--out,--output", args->out,
                   "output folder (default: <run stem>-snapshots beside the run)");
-  cmd->add_option("--stress-max", args->options.stress_max, "top of the von Mises scale (Pa)")->capture_default_str();
-  cmd->add_option("--speed-max", args->options.speed_max, "top of the speed scale (m/s)")->capture_default_str();
+  cmd->add_option("--stress-max", args->options.stress_max, "top of the von Mises scale (Pa)")
+      ->capture_default_str();
+  cmd->add_option("--speed-max", args->options.speed_max, "top of the speed scale (m/s)")
+      ->capture_default_str();
   cmd->callback([args, &code]() {
     try {
       const std::string out = args->out.empty() ? beside(args->input, "-snapshots").string() : args->out;

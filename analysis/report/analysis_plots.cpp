@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kMm = 1e3, kMs = 1e3;
-constexpr int kSpeedBins = 22;  ///< 10 m/s bins on the paper's 0-220 m/s scale
+constexpr int kSpeedBins = 22;             ///< 10 m/s bins on the paper's 0-220 m/s scale
 constexpr double kSpeedPercentile = 0.99;  ///< the speed axis reaches kSpeedReach times this percentile
 constexpr double kSpeedReach = 1.5;
 
