@@ -4,12 +4,42 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace testing_support {
+
+/// What a sphfrac command printed (stdout and stderr) and its exit code.
+struct Result {
+  int code = -1;
+  std::string output;
+};
+
+/// s as one single-quoted shell word.
+inline std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+/// Runs `sphfrac args...` to its end in the folder `cwd` (the current one when empty).
+inline Result sphfrac(const std::vector<std::string>& args, const std::filesystem::path& cwd = {}) {
+  std::string cmd = cwd.empty() ? std::string() : "cd " + quote(cwd.string()) + " && ";
+  cmd += quote(SPHFRAC_BINARY);
+  for (const auto& a : args) cmd += ' ' + quote(a);
+  cmd += " 2>&1 < /dev/null";
+  Result r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
 
 /// Starts `sphfrac args...` with stdout and stderr appended to `log`; returns its pid.
 inline pid_t spawn(const std::vector<std::string>& args, const std::filesystem::path& log) {
