@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "bench/pass_model.hpp"
 #include "sim/build.hpp"
 #include "sim/scene/scene_toml.hpp"
 
@@ -24,9 +25,17 @@ void BM_PaperDiscStep(benchmark::State& state) {
   for (int k = 0; k < 20; ++k) solver->step();  // into contact
   const auto before = solver->time_by_part();
   std::int64_t steps = 0;
+  std::vector<bench::PassWork> work;  // summed over the timed steps
   for (auto _ : state) {
     solver->step();
     ++steps;
+    const auto now = bench::pass_work(*solver);
+    if (work.empty())
+      for (const auto& w : now) work.push_back({w.part});
+    for (std::size_t q = 0; q < now.size(); ++q) {
+      work[q].flops += now[q].flops;
+      work[q].bytes += now[q].bytes;
+    }
   }
   const double n = double(solver->particles().size());
   state.counters["particles"] = n;
@@ -40,6 +49,10 @@ void BM_PaperDiscStep(benchmark::State& state) {
   for (std::size_t q = 0; q < after.size(); ++q) total += after[q].second - before[q].second;
   for (std::size_t q = 0; q < after.size(); ++q)
     state.counters["%" + after[q].first] = 100 * (after[q].second - before[q].second) / total;
+  for (const auto& w : work) {  // per step, for the roofline
+    state.counters["flops:" + w.part] = w.flops / double(steps);
+    state.counters["bytes:" + w.part] = w.bytes / double(steps);
+  }
   omp_set_num_threads(omp_get_num_procs());
 }
 

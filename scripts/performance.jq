@@ -188,3 +188,38 @@ def targets($paper; $mid; $large):
     (["output never dominates: a frame costs less than a few (here: 3) steps",
       ($fr | map((.particles | commas) + ": " + (.frame_steps | sig(2)) + " steps") | join("; ")),
       verdict(if ($fr | length) == 0 then null else ($fr | all(.frame_steps < 3)) end)] | row);
+
+# ------------------------------------------------------------------ the roofline
+# $machine: the Google Benchmark JSON of sphfrac_bench_machine (medians, or single runs).
+def machine_at($name; $t):
+  [$machine[0].benchmarks[] | select(.run_type == "iteration" or .aggregate_name == "median")
+   | select(.run_name == "\($name)/threads:\($t)/real_time")][0];
+def bandwidth($t): machine_at("BM_StreamTriad"; $t)["bytes/s"];
+def peak_flops($t): machine_at("BM_MultiplyAdd"; $t)["flops/s"];
+def ridge: peak_flops(1) / bandwidth(1) | s3;
+def giga: if . == null then "-" else (. / 1e9 | s3) + " G" end;
+
+def machine_table:
+  "| threads | memory bandwidth (STREAM triad) | multiply-add rate (SSE2, double) |",
+  "|---|---|---|",
+  ((1, 2) as $t | [($t | tostring), (bandwidth($t) | giga) + "B/s", (peak_flops($t) | giga) + "flop/s"] | row);
+
+# The 1-thread bench entries' neighbour passes (bench/pass_model.hpp: the counters flops:<part> and
+# bytes:<part>, per step), each timed as its share of the step's CPU time.
+def pass_parts: ["elasticity", "artificial_viscosity", "forces pass", "rates pass"];
+def pass_label: {"elasticity": "moment matrix B_i (elasticity)", "artificial_viscosity": "Pi_ij row pass (viscosity)",
+                 "forces pass": "forces pass", "rates pass": "rates pass"}[.];
+def roofline_table:
+  "| particles | pass | share of the step | flops per step | compulsory bytes per step | intensity (flop/B) | achieved | attainable (roofline) | achieved / attainable | side of the ridge |",
+  "|---|---|---|---|---|---|---|---|---|---|",
+  (bench_entries[] | select(.t == 1) as $e
+   | pass_parts[] as $part
+   | ($e["flops:" + $part]) as $f | ($e["bytes:" + $part]) as $b
+   | select($f != null and $b != null)
+   | ($e.cpu_time * 1e-3 * $e["%" + $part] / 100) as $time
+   | ($f / $b) as $ai
+   | ([peak_flops(1), $ai * bandwidth(1)] | min) as $roof
+   | [($e.particles | round | commas), ($part | pass_label), ($e["%" + $part] | pct),
+      ($f | mega), ($b / 1e6 | s3) + " MB", ($ai | s3), ($f / $time | giga) + "flop/s",
+      ($roof | giga) + "flop/s", ($f / $time / $roof * 100 | pct),
+      (if $ai > peak_flops(1) / bandwidth(1) then "arithmetic" else "memory" end)] | row);

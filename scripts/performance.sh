@@ -9,6 +9,8 @@
 #   2. whole runs of `sphfrac run` (process wall time, peak RSS, start-up, frames against steps):
 #      the full 1 ms paper disc, and short physical times at 20,000 and 80,000 particles;
 #   3. each term's cost: the paper disc with one term left out at a time;
+#   4. the roofline: the machine's memory bandwidth and multiply-add rate (bench/machine_bench.cpp)
+#      against each neighbour pass's counted flops and compulsory bytes (bench/pass_model.hpp);
 # then compares the medians with the targets of issue 6. The markdown is made by
 # scripts/performance.jq from the JSON the bench and `sphfrac run --summary-json` write.
 #
@@ -41,6 +43,7 @@ DOC=${DOC:-docs/performance.md}
 BUILD_DIR=${BUILD_DIR:-build}
 SPHFRAC=$ROOT/$BUILD_DIR/cli/sphfrac
 BENCH=$ROOT/$BUILD_DIR/bench/sphfrac_bench_solver
+MACHINE_BENCH=$ROOT/$BUILD_DIR/bench/sphfrac_bench_machine
 SCENE=cases/paper/disc.toml
 T_START=$(date +%s)
 
@@ -55,7 +58,7 @@ micro() { awk -v t="$1" 'BEGIN { printf "%g µs", t * 1e6 }'; }  # 4e-6 -> "4 µ
 bash scripts/ensure-packages.sh performance jq time >&2
 if [[ ${NO_BUILD:-0} != 1 ]]; then
   progress "building sphfrac and the solver bench (scripts/build.sh)"
-  BUILD_TARGETS="sphfrac sphfrac_bench_solver" bash scripts/build.sh > "$BUILD_DIR.performance-build.log" 2>&1 \
+  BUILD_TARGETS="sphfrac sphfrac_bench_solver sphfrac_bench_machine" bash scripts/build.sh > "$BUILD_DIR.performance-build.log" 2>&1 \
     || { tail -40 "$BUILD_DIR.performance-build.log"; exit 1; }
 fi
 mkdir -p "$OUT"
@@ -65,6 +68,7 @@ OUT_SHOWN=$OUT  # as the report names it
 OUT=$(cd "$OUT" && pwd)
 RUNS=$OUT/runs.jsonl   # one record per sphfrac run
 BENCH_JSON=$OUT/solver-bench.json
+MACHINE_JSON=$OUT/machine-bench.json
 : > "$RUNS"
 
 commit=$(git rev-parse --short HEAD)
@@ -81,6 +85,14 @@ run_solver_bench() {
     --benchmark_report_aggregates_only=true \
     --benchmark_format=json --benchmark_out_format=json --benchmark_out="$BENCH_JSON" > "$OUT/solver-bench.log" 2>&1 \
     || { cat "$OUT/solver-bench.log"; exit 1; }
+}
+
+# The machine's roofs: STREAM triad bandwidth and the multiply-add rate, 1 and 2 threads.
+run_machine_bench() {
+  progress "machine bench: memory bandwidth and multiply-add rate, $REPS repetitions"
+  "$MACHINE_BENCH" --benchmark_repetitions="$REPS" --benchmark_report_aggregates_only=true \
+    --benchmark_format=json --benchmark_out_format=json --benchmark_out="$MACHINE_JSON" > "$OUT/machine-bench.log" 2>&1 \
+    || { cat "$OUT/machine-bench.log"; exit 1; }
 }
 
 # ------------------------------------------------------------------ 2. and 3. sphfrac runs
@@ -144,6 +156,8 @@ run_terms() {
 
 phase_load "solver bench"
 run_solver_bench
+phase_load "machine bench"
+run_machine_bench
 phase_load "whole runs"
 run_whole
 phase_load "term table"
@@ -158,6 +172,7 @@ date_end=$(date -u '+%Y-%m-%d %H:%M UTC')
 REPORT_ERRORS=$OUT/report-errors.log
 section() {
   jq -n -r -L "$ROOT/scripts" --slurpfile bench "$BENCH_JSON" --slurpfile runs "$RUNS" \
+    --slurpfile machine "$MACHINE_JSON" \
     "include \"performance\"; $1" 2>> "$REPORT_ERRORS" || echo "(jq failed: $1)" >> "$REPORT_ERRORS"
 }
 WHOLE='["paper", "n'$MID_COUNT'", "n'$LARGE_COUNT'"]'
@@ -215,6 +230,27 @@ $(section bench_split_table)
 Speed-up from 1 to 2 threads (the medians' ratio):
 
 $(section speedup_table)
+
+## Roofline: is a pass bound by memory or by arithmetic?
+
+These machines expose no hardware counters, so the work is counted, not sampled. The roofs come
+from \`$BUILD_DIR/bench/sphfrac_bench_machine\` (bench/machine_bench.cpp): the memory bandwidth of a
+STREAM triad over three 128 MiB arrays, and the double-precision rate of independent multiply-add
+chains compiled as the solver is (the portable x86-64 build: SSE2, no fused multiply-add, so
+not the CPU's AVX peak):
+
+$(section machine_table)
+
+Each neighbour pass's floating-point operations are counted by hand from its pair functions and
+its bytes are the compulsory traffic (every array it touches streamed once; the neighbours'
+particle data then comes from cache): bench/pass_model.hpp says how each is counted. A pass's
+time is its share of the 1-thread step (the solver's accounting) times the step's **CPU time**,
+not its wall time, so that a core taken by another process does not count against the pass.
+The attainable rate at a pass's arithmetic intensity I is min(multiply-add rate, I x
+bandwidth) (the roofline, 1 thread); the ridge, where the two roofs meet, is at
+$(section ridge) flop per byte.
+
+$(section roofline_table)
 
 ## Whole runs (\`sphfrac run\`)
 
@@ -274,7 +310,7 @@ the paper-disc time and the memory a particle adds from the whole runs.
 
 $(section "targets(\"paper\"; \"n$MID_COUNT\"; \"n$LARGE_COUNT\")")
 
-Raw measurements of this report: \`$OUT_SHOWN/\` (\`solver-bench.json\`, \`runs.jsonl\`, one log per run).
+Raw measurements of this report: \`$OUT_SHOWN/\` (\`solver-bench.json\`, \`machine-bench.json\`, \`runs.jsonl\`, one log per run).
 EOF
 }
 
