@@ -27,10 +27,14 @@ class ArtificialViscosity final : public Term<D> {
 #pragma omp parallel for schedule(static) reduction(max : mu_max) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) {
       nl.for_each_row_pair(i, [&](std::uint32_t j, std::uint32_t k, const Vec<D>& dx) {
-        // Receding pairs (v_ij . x_ij >= 0) get mu = 0, hence Pi_ij = 0 and a zero contribution:
-        // no branch, which the approach/recede pattern would mispredict.
+        // Receding pairs (v_ij . x_ij >= 0) have Pi_ij = +0 exactly (mu = 0): skip the square root
+        // and the two divisions, which bound this pass (docs/performance.md, roofline).
+        const double vr = (p.v[i] - p.v[j]).dot(dx);
+        if (vr >= 0) {
+          pi_[k] = 0.0;
+          return;
+        }
         const double r = std::sqrt(dx.squaredNorm());  // as the search computed r (r * r != |dx|^2)
-        const double vr = std::min((p.v[i] - p.v[j]).dot(dx), 0.0);
         const double mu = h * vr / (r * r + eta2h2);
         const double c_ij = 0.5 * (p.sound_speed[i] + p.sound_speed[j]);
         const double rho_ij = 0.5 * (p.rho[i] + p.rho[j]);
