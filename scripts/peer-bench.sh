@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # sphfrac beside LAMMPS (PERI package, bond-based PMB) on the paper disc, on this machine:
 # wall time to solution at equal particle count and physical time, on 1 and 2 cores, and the
-# fragment analysis of both codes' final particles. Writes docs/peer-comparison.md (generated:
+# fragment analysis of both codes' final particles; and a 3D row: a sandstone sphere of diameter
+# 100 mm at 100 m/s (bench/peers/sphere.toml against LAMMPS PMB in its native 3D setting,
+# bench/peers/lammps/sphere.in), timed over the same short physical time. Writes docs/peer-comparison.md (generated:
 # do not edit by hand) and keeps logs, dumps and runs in results/peer/.
 # The LAMMPS side is bench/peers/lammps/ (input, parameters, README with every reading).
 #
 # Knobs (environment): SIZES ("2029 20000 80000"), CORES ("1 2"), END (1e-3 s), SHORT_END (5e-5 s,
 # used at and above SHORT_FROM=50000 particles), REPS (3, below REPEAT_BELOW=10000 particles;
 # larger sizes run once), ANALYZE_SIZES ("2029 20000"), OUT (results/peer), DOC
-# (docs/peer-comparison.md), PEER_NO_BUILD=1 to use an existing build.
+# (docs/peer-comparison.md), PEER_NO_BUILD=1 to use an existing build; the 3D row: SIZES_3D
+# ("20000 80000"; empty: none) and END_3D (5e-5 s, both codes, every size), once per size and cores.
 # Not part of the test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,6 +24,8 @@ SHORT_FROM=${SHORT_FROM:-50000}
 REPS=${REPS:-3}
 REPEAT_BELOW=${REPEAT_BELOW:-10000}
 ANALYZE_SIZES=${ANALYZE_SIZES:-"2029 20000"}
+SIZES_3D=${SIZES_3D-"20000 80000"}
+END_3D=${END_3D:-5e-5}
 OUT=${OUT:-results/peer}
 DOC=${DOC:-docs/peer-comparison.md}
 BUILD_DIR=${BUILD_DIR:-build}
@@ -28,6 +33,9 @@ SPHFRAC=$ROOT/$BUILD_DIR/cli/sphfrac
 LMP_IN=$ROOT/bench/peers/lammps/disc.in
 PARAMS=$ROOT/bench/peers/lammps/params.awk
 SCENE=cases/paper/disc.toml
+LMP_IN_3D=$ROOT/bench/peers/lammps/sphere.in
+PARAMS_3D=$ROOT/bench/peers/lammps/params3d.awk
+SCENE_3D=bench/peers/sphere.toml
 
 # ------------------------------------------------------------------ set-up
 bash scripts/ensure-packages.sh peer-bench lammps openmpi-bin jq
@@ -51,35 +59,48 @@ elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
 
 # sphfrac: the paper scene at target_count=N; frames only at the start and the end (LAMMPS too
 # writes one dump, at the end). Appends "sphfrac N cores end rep wall steps particles".
-run_sphfrac() {
-  local n=$1 cores=$2 end=$3 rep=$4 name="sphfrac-$1-c$2-r$4"
+# CODE (sphfrac, sphfrac3d) SCENE then the --set arguments that size it.
+run_sphfrac_scene() {
+  local code=$1 n=$2 cores=$3 end=$4 rep=$5 scene=$6 name="$1-$2-c$3-r$5"
+  shift 6
   local t0 t1
   t0=$(now)
-  OMP_NUM_THREADS=$cores "$SPHFRAC" run "$SCENE" -o "$OUT" --set target_count="$n" --set time.end="$end" \
+  OMP_NUM_THREADS=$cores "$SPHFRAC" run "$scene" -o "$OUT" "$@" --set time.end="$end" \
     --set output.every=0 --set 'output.times=[]' --set "output.name=\"$name\"" > "$OUT/$name.log" 2>&1
   t1=$(now)
   local steps particles
-  steps=$(grep -oE '[0-9]+ steps' "$OUT/$name.log" | head -1 | cut -d' ' -f1)
-  particles=$(grep -oE '[0-9]+ particles' "$OUT/$name.log" | head -1 | cut -d' ' -f1)
-  printf 'sphfrac\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$n" "$cores" "$end" "$rep" "$(elapsed "$t0" "$t1")" \
+  # from the run's summary line "N particles, S steps to t = ..." (the first line writes 2,029)
+  read -r particles steps < <(grep -oE '^[^ ]+: [0-9]+ particles, [0-9]+ steps' "$OUT/$name.log" | head -1 |
+    awk '{ print $2, $4 }')
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$code" "$n" "$cores" "$end" "$rep" "$(elapsed "$t0" "$t1")" \
     "$steps" "$particles" >> "$RESULTS"
   # keep the run file of the first 1-core repetition (analysed below), drop the others
-  if [[ $cores != 1 || $rep != 1 ]]; then rm -rf "$OUT/$name.h5" "$OUT/$name.frames" "$OUT/$name.end.h5" "$OUT/$name.xdmf"; fi
+  if [[ $cores != 1 || $rep != 1 || $code == sphfrac3d ]]; then rm -rf "$OUT/$name.h5" "$OUT/$name.frames" "$OUT/$name.end.h5" "$OUT/$name.xdmf"; fi
 }
 
-lammps_cmd() {  # the LAMMPS command line for N particles, end time, dump file
-  local n=$1 end=$2 dump=$3 log=$4
+run_sphfrac() { run_sphfrac_scene sphfrac "$1" "$2" "$3" "$4" "$SCENE" --set target_count="$1"; }
+run_sphfrac_3d() {
+  local dx ycs
+  read -r dx _ _ _ _ _ _ _ _ ycs < <(awk -v N="$1" -f "$PARAMS_3D")
+  run_sphfrac_scene sphfrac3d "$1" "$2" "$3" "$4" "$SCENE_3D" --set spacing="$dx" \
+    --set "bodies.0.center=[0.0, $ycs, 0.0]"
+}
+
+lammps_cmd() {  # the LAMMPS command line for N particles, end time, dump file, log[, 3d]
+  local n=$1 end=$2 dump=$3 log=$4 params=$PARAMS input=$LMP_IN
+  [[ ${5:-} == 3d ]] && params=$PARAMS_3D input=$LMP_IN_3D
   local dx count yc c s00 dt kwall link dtcrit steps
-  read -r dx count yc c s00 dt kwall link dtcrit < <(awk -v N="$n" -f "$PARAMS")
+  read -r dx count yc c s00 dt kwall link dtcrit _ < <(awk -v N="$n" -f "$params")
   steps=$(awk -v e="$end" -v dt="$dt" 'BEGIN { s = e / dt; printf "%d", (s == int(s) ? s : int(s) + 1) }')
-  echo "lmp -in $LMP_IN -log $log -screen none -var dx $dx -var yc $yc -var c $c -var s00 $s00" \
+  echo "lmp -in $input -log $log -screen none -var dx $dx -var yc $yc -var c $c -var s00 $s00" \
     "-var dt $dt -var steps $steps -var kwall $kwall -var linkcut $link -var out $dump"
 }
 
-run_lammps() {
-  local n=$1 cores=$2 end=$3 rep=$4 name="lammps-$1-c$2-r$4"
-  local cmd t0 t1
-  cmd=$(lammps_cmd "$n" "$end" "$OUT/$name.dump" "$OUT/$name.log")
+run_lammps() {  # N cores end rep[, 3d]
+  local n=$1 cores=$2 end=$3 rep=$4 dim=${5:-} code=lammps
+  [[ $dim == 3d ]] && code=lammps3d
+  local name="$code-$1-c$2-r$4" cmd t0 t1
+  cmd=$(lammps_cmd "$n" "$end" "$OUT/$name.dump" "$OUT/$name.log" "$dim")
   t0=$(now)
   if ((cores == 1)); then
     OMP_NUM_THREADS=1 $cmd > /dev/null 2>&1
@@ -89,9 +110,9 @@ run_lammps() {
   t1=$(now)
   local loop steps particles
   read -r loop steps particles < <(awk '/^Loop time of/ { print $4, $9, $12; exit }' "$OUT/$name.log")
-  printf 'lammps\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$n" "$cores" "$end" "$rep" "$(elapsed "$t0" "$t1")" \
+  printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$code" "$n" "$cores" "$end" "$rep" "$(elapsed "$t0" "$t1")" \
     "$steps" "$particles" "$loop" >> "$RESULTS"
-  if [[ $cores != 1 || $rep != 1 ]]; then rm -f "$OUT/$name.dump"; fi
+  if [[ $cores != 1 || $rep != 1 || $dim == 3d ]]; then rm -f "$OUT/$name.dump"; fi
 }
 
 # ------------------------------------------------------------------ timings
@@ -104,6 +125,13 @@ for n in $SIZES; do
       run_sphfrac "$n" "$cores" "$end" "$rep"
       run_lammps "$n" "$cores" "$end" "$rep"
     done
+  done
+done
+for n in $SIZES_3D; do
+  for cores in $CORES; do
+    echo "peer-bench: 3D N=$n cores=$cores end=$END_3D"
+    run_sphfrac_3d "$n" "$cores" "$END_3D" 1
+    run_lammps "$n" "$cores" "$END_3D" 1 3d
   done
 done
 
@@ -160,6 +188,31 @@ done
 load_end=$(uptime)
 bench_minutes=$(awk -v a="$t_bench0" -v b="$(now)" 'BEGIN { printf "%.1f", (b - a) / 60 }')
 
+# The time-to-solution rows of CODE_S against CODE_L (times.tsv's first column) for SIZES.
+time_rows() {
+  local code_s=$1 code_l=$2 sizes=$3 n cores
+  for n in $sizes; do
+    for cores in $CORES; do
+      awk -F'\t' -v n="$n" -v c="$cores" -v cs="$code_s" -v cl="$code_l" '
+        function median(a, k,   i, j, t) {
+          for (i = 2; i <= k; ++i) for (j = i; j > 1 && a[j - 1] > a[j]; --j) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
+          return k % 2 ? a[(k + 1) / 2] : (a[k / 2] + a[k / 2 + 1]) / 2
+        }
+        function big(x) { return x >= 1e6 ? sprintf("%.2f M", x / 1e6) : sprintf("%.0f k", x / 1e3) }
+        function secs(x) { return x >= 100 ? sprintf("%.0f s", x) : sprintf("%.3g s", x) }
+        $2 == n && $3 == c && $1 == cs { sw[++ks] = $6; ss[ks] = $7; sp = $8; end = $4 }
+        $2 == n && $3 == c && $1 == cl { lw[++kl] = $6; ls[kl] = $7; lp = $8; ll[kl] = $9 }
+        END {
+          if (!ks || !kl) exit
+          s = median(sw, ks); st = median(ss, ks); l = median(lw, kl); lst = median(ls, kl); lo = median(ll, kl)
+          printf "| %d / %d | %d | %g ms | %d | %s | %d | %s | %s | %d | %s | %s | **%.2f** | %.2f | %.2f |\n", sp, lp, c,
+            end * 1e3, ks, secs(s), st, big(sp * st / s), secs(l), lst, big(lp * lst / l), secs(lo), s / l, st / lst,
+            (s / (sp * st)) / (l / (lp * lst))
+        }' "$RESULTS"
+    done
+  done
+}
+
 # ------------------------------------------------------------------ the document
 lmp -h > "$OUT/lmp-help.txt" 2>&1 || true
 lmp_version=$(awk -F' - ' '/^Large-scale/ { $1 = ""; sub(/^ - /, ""); print; exit }' OFS=' - ' "$OUT/lmp-help.txt")
@@ -210,26 +263,7 @@ above), and that affects both codes (their runs alternate, each repetition runs 
 | particles (sphfrac / LAMMPS) | cores | physical time | runs | sphfrac wall | sphfrac steps | sphfrac particle-steps/s | LAMMPS wall | LAMMPS steps | LAMMPS particle-steps/s | LAMMPS loop only | time ratio sphfrac / LAMMPS | = steps ratio | x cost ratio per particle-step |
 |---|---|---|---|---|---|---|---|---|---|---|---|---|---|
 EOF
-  for n in $SIZES; do
-    for cores in $CORES; do
-      awk -F'\t' -v n="$n" -v c="$cores" '
-        function median(a, k,   i, j, t) {
-          for (i = 2; i <= k; ++i) for (j = i; j > 1 && a[j - 1] > a[j]; --j) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
-          return k % 2 ? a[(k + 1) / 2] : (a[k / 2] + a[k / 2 + 1]) / 2
-        }
-        function big(x) { return x >= 1e6 ? sprintf("%.2f M", x / 1e6) : sprintf("%.0f k", x / 1e3) }
-        function secs(x) { return x >= 100 ? sprintf("%.0f s", x) : sprintf("%.3g s", x) }
-        $2 == n && $3 == c && $1 == "sphfrac" { sw[++ks] = $6; ss[ks] = $7; sp = $8; end = $4 }
-        $2 == n && $3 == c && $1 == "lammps" { lw[++kl] = $6; ls[kl] = $7; lp = $8; ll[kl] = $9 }
-        END {
-          if (!ks || !kl) exit
-          s = median(sw, ks); st = median(ss, ks); l = median(lw, kl); lst = median(ls, kl); lo = median(ll, kl)
-          printf "| %d / %d | %d | %g ms | %d | %s | %d | %s | %s | %d | %s | %s | **%.2f** | %.2f | %.2f |\n", sp, lp, c,
-            end * 1e3, ks, secs(s), st, big(sp * st / s), secs(l), lst, big(lp * lst / l), secs(lo), s / l, st / lst,
-            (s / (sp * st)) / (l / (lp * lst))
-        }' "$RESULTS"
-    done
-  done
+  time_rows sphfrac lammps "$SIZES"
   cat << EOF
 
 "LAMMPS loop only" is LAMMPS's own "Loop time" (the steps, without start-up and output); the
@@ -240,6 +274,28 @@ Monaghan's viscous limits, and the damage limit, against LAMMPS's fixed 0.8 of t
 bound), and how much more a particle-step costs it (a tensor stress, its rate, B_i, viscosity and
 artificial stress per pair, against one central bond force). Every run: \`$(basename "$OUT")/times.tsv\` (code, N,
 cores, end, repetition, wall s, steps, particles[, LAMMPS loop s]); logs beside it.
+
+## 3D: a sandstone sphere
+
+A sphere of diameter 100 mm of the paper's sandstone at 100 m/s onto the rigid plate, both codes
+in 3D on the same cubic lattice spacing dx = (pi D^3 / 6 N)^(1/3), over the same $END_3D s of physical
+time (contact after 0.5 us), one run per size and core count:
+- **sphfrac**: \`$SCENE_3D\` (the paper disc's physics and its flaw reading in 3D, threshold
+  mode, V = dx^3; the bench sets \`spacing\` and the centre that puts the lowest particle 50 um clear
+  of the plate, as the disc);
+- **LAMMPS**: \`bench/peers/lammps/sphere.in\`, PMB in its native setting: simple cubic lattice,
+  horizon 3 dx, c = 18 K / (pi delta^4) (the LAMMPS manual's 3D micromodulus; bond-based PD fixes
+  Poisson's ratio at 1/4, so it matches K and its shear modulus is 3K/5), critical stretch s00 =
+  sphfrac's activation strain at V = dx^3 (the disc's reading), fixed step 0.8 x the
+  Silling-Askari bound over the 3D bonds, the same wall spring (bench/peers/lammps/params3d.awk).
+
+| particles (sphfrac / LAMMPS) | cores | physical time | runs | sphfrac wall | sphfrac steps | sphfrac particle-steps/s | LAMMPS wall | LAMMPS steps | LAMMPS particle-steps/s | LAMMPS loop only | time ratio sphfrac / LAMMPS | = steps ratio | x cost ratio per particle-step |
+|---|---|---|---|---|---|---|---|---|---|---|---|---|---|
+$(time_rows sphfrac3d lammps3d "$SIZES_3D")
+
+Over so short a window both codes' start-up (scene, lattice, neighbour search; the output of the
+last frame) weighs more than over the disc's millisecond: the cost ratio per particle-step of the
+whole process is an upper bound for the steps alone (compare LAMMPS's loop-only time).
 
 ## Fragments of the final particles: the analysis stage on particles no one here produced
 
