@@ -47,7 +47,7 @@ struct NeighborList {
   }
   /// Calls f(PairView) for every neighbour of i, in ascending j.
   template <class F>
-  void for_each_neighbor(std::size_t i, F&& f) const {
+  [[gnu::always_inline]] void for_each_neighbor(std::size_t i, F&& f) const {
     on_box([&](auto periodic) { visit<decltype(periodic)::value>(i, f); });
   }
   /// Calls f(j, k, dx) for the pairs of row i only (each pair once: for per-pair values).
@@ -73,9 +73,10 @@ struct NeighborList {
 
  private:
   /// Runs body(std::true_type) on a periodic box, body(std::false_type) otherwise: the test is made
-  /// once per particle, not per pair (a per-pair branch made the sweeps 20 % slower).
+  /// once per particle, not per pair (a per-pair branch made the sweeps 20 % slower). The walk is
+  /// inlined by force into each pass, so that its sums stay in registers (pair_pass.hpp).
   template <class Body>
-  void on_box(Body&& body) const {
+  [[gnu::always_inline]] void on_box(Body&& body) const {
     if (periodic_)
       body(std::true_type{});
     else
@@ -89,7 +90,7 @@ struct NeighborList {
     return d;
   }
   template <bool Periodic, class F>
-  void visit(std::size_t i, F& f) const {
+  [[gnu::always_inline]] void visit(std::size_t i, F& f) const {
     assert(x_ && "NeighborList read before a search attached its positions");
     const Vec<D> xi = x_[i];
     auto view = [&](std::uint32_t other, std::uint32_t k) {

@@ -51,7 +51,7 @@ class ArtificialStress final : public Term<D> {
     struct Sum {
       Vec<D> acc = Vec<D>::Zero();
     };
-    void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
+    [[gnu::always_inline]] void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
       const double f = power(q.w / w_dx);
       sum.acc += p->mass[q.j] * f * ((p->R[i] + p->R[q.j]) * q.grad_w);
     }

@@ -51,7 +51,7 @@ class ArtificialViscosity final : public Term<D> {
     struct Sum {
       Vec<D> acc = Vec<D>::Zero();
     };
-    void add(std::size_t, const PairView<D>& q, Sum& sum) const {
+    [[gnu::always_inline]] void add(std::size_t, const PairView<D>& q, Sum& sum) const {
       sum.acc -= p->mass[q.j] * pi[q.k] * q.grad_w;
     }
     void store(std::size_t i, const Sum& sum) const { p->a[i] += sum.acc; }

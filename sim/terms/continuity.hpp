@@ -16,7 +16,7 @@ class Continuity final : public Term<D> {
     struct Sum {
       double drho = 0;
     };
-    void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
+    [[gnu::always_inline]] void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
       sum.drho += p->mass[q.j] * (p->v[i] - p->v[q.j]).dot(q.grad_w);
     }
     void store(std::size_t i, const Sum& sum) const { p->drho[i] = sum.drho; }

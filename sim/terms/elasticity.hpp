@@ -90,7 +90,7 @@ class Elasticity final : public Term<D> {
     struct Sum {
       MatD<D> grad = MatD<D>::Zero();
     };
-    void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
+    [[gnu::always_inline]] void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
       sum.grad.noalias() += p->mass[q.j] * (p->v[q.j] - p->v[i]) * q.grad_w.transpose();
     }
     void store(std::size_t i, const Sum& sum) const {

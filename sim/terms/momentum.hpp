@@ -33,7 +33,7 @@ struct MomentumPair {
   struct Sum {
     Vec<D> acc = Vec<D>::Zero();
   };
-  void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
+  [[gnu::always_inline]] void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
     sum.acc += p->mass[q.j] * (((*s)[i] + (*s)[q.j]) * q.grad_w);
   }
   void store(std::size_t i, const Sum& sum) const { p->a[i] = sum.acc; }

@@ -10,7 +10,9 @@
 // No pair function may read what a store of the same pass writes. Work that is symmetric in the
 // pair (the viscous Pi_ij) is cheaper once per pair before the pass than twice inside it: with
 // Pi_ij formed on both sides, the fused forces pass took 4 % more CPU time than the unfused
-// step (docs/performance-notes.md, 2026-12-17).
+// step (docs/performance-notes.md, 2026-12-17). Every add(), and the walk's lambdas, are inlined
+// by force: in 3D GCC kept momentum's add() or the rates walk's body out of line, a call per visit
+// (docs/performance-notes.md, 2026-12-18).
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -20,17 +22,25 @@
 
 namespace sim {
 
-/// Walks the neighbours of particles [0, n) once, calling every term's add() for each neighbour
-/// and then every term's store(), in argument order.
-template <int D, class... Terms>
-void gather(const NeighborList<D>& pairs, std::size_t n, Terms&... terms) {
+namespace detail {
+template <int D, std::size_t... K, class... Terms>
+void gather(const NeighborList<D>& pairs, std::size_t n, std::index_sequence<K...>, Terms&... terms) {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
     std::tuple<typename Terms::Sum...> sums;
     pairs.for_each_neighbor(
-        i, [&](const PairView<D>& q) { std::apply([&](auto&... s) { (terms.add(i, q, s), ...); }, sums); });
-    std::apply([&](const auto&... s) { (terms.store(i, s), ...); }, sums);
+        i, [&](const PairView<D>& q)
+               __attribute__((always_inline)) { (terms.add(i, q, std::get<K>(sums)), ...); });
+    (terms.store(i, std::get<K>(sums)), ...);
   }
+}
+}  // namespace detail
+
+/// Walks the neighbours of particles [0, n) once, calling every term's add() for each neighbour
+/// and then every term's store(), in argument order.
+template <int D, class... Terms>
+void gather(const NeighborList<D>& pairs, std::size_t n, Terms&... terms) {
+  detail::gather<D>(pairs, n, std::index_sequence_for<Terms...>{}, terms...);
 }
 
 /// Calls f(terms...) with the pair function of every term the scene chose (an engaged optional),
