@@ -14,13 +14,12 @@
 namespace {
 
 const std::string kDisc = std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml";
+// The 3D peer rock at its own spacing (about 20,000 particles; its centre is set for that spacing).
+const std::string kSphere = std::string(SPHFRAC_SOURCE_DIR) + "/bench/peers/sphere.toml";
 
-void BM_PaperDiscStep(benchmark::State& state) {
-  const long count = state.range(0);
-  const int threads = int(state.range(1));
-  omp_set_num_threads(threads);
-  const auto scene = sim::load_scene(kDisc, {"target_count=" + std::to_string(count)});
-  auto solver = sim::build_solver<2>(scene);
+template <int D>
+void time_steps(benchmark::State& state, const sim::Scene& scene, int threads) {
+  auto solver = sim::build_solver<D>(scene);
   solver->set_threads(threads);                 // the count asked for, not the tuner's choice
   for (int k = 0; k < 20; ++k) solver->step();  // into contact
   const auto before = solver->time_by_part();
@@ -56,6 +55,18 @@ void BM_PaperDiscStep(benchmark::State& state) {
   omp_set_num_threads(omp_get_num_procs());
 }
 
+void BM_PaperDiscStep(benchmark::State& state) {
+  const int threads = int(state.range(1));
+  omp_set_num_threads(threads);
+  time_steps<2>(state, sim::load_scene(kDisc, {"target_count=" + std::to_string(state.range(0))}), threads);
+}
+
+void BM_SphereStep(benchmark::State& state) {
+  const int threads = int(state.range(0));
+  omp_set_num_threads(threads);
+  time_steps<3>(state, sim::load_scene(kSphere), threads);
+}
+
 // A fixed window of steps per size (not Google Benchmark's "as many as fit in min_time"): the state
 // evolves step by step (the disc fragments, the pair count falls), so 1 and 2 threads, and every
 // repetition, must time the same steps to be comparable.
@@ -69,6 +80,13 @@ void register_size(long particles, int steps) {
       ->UseRealTime();
 }
 const int kRegistered = (register_size(2029, 400), register_size(20000, 40), register_size(80000, 12), 0);
+BENCHMARK(BM_SphereStep)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -32,9 +32,10 @@ def verdict($ok): if $ok == null then "not measured" elif $ok then "**met**" els
 
 # ------------------------------------------------------------------ the solver bench
 # One entry per (particles, threads): median aggregates, or the single run of REPS=1.
-def bench_entries:
+def bench_entries:  # the paper disc's (2D)
   [$bench[0].benchmarks[]
    | select(.run_type == "iteration" or .aggregate_name == "median")
+   | select(.run_name | startswith("BM_PaperDiscStep/"))
    | (.run_name | capture("particles:(?<n>[0-9]+)/threads:(?<t>[0-9]+)")) as $k
    | . + {n: ($k.n | tonumber), t: ($k.t | tonumber)}]
   | sort_by(.n, .t);
@@ -209,17 +210,23 @@ def machine_table:
 def pass_parts: ["elasticity", "artificial_viscosity", "forces pass", "rates pass"];
 def pass_label: {"elasticity": "moment matrix B_i (elasticity)", "artificial_viscosity": "Pi_ij row pass (viscosity)",
                  "forces pass": "forces pass", "rates pass": "rates pass"}[.];
+def sphere_entries:  # the 3D peer sphere's
+  [$bench[0].benchmarks[]
+   | select(.run_type == "iteration" or .aggregate_name == "median")
+   | select(.run_name | startswith("BM_SphereStep/"))
+   | (.run_name | capture("threads:(?<t>[0-9]+)")) as $k
+   | . + {n: .particles, t: ($k.t | tonumber), dim: "3D"}];
 def roofline_table:
-  "| particles | pass | share of the step | flops per step | compulsory bytes per step | intensity (flop/B) | achieved | attainable (roofline) | achieved / attainable | side of the ridge |",
-  "|---|---|---|---|---|---|---|---|---|---|",
-  (bench_entries[] | select(.t == 1) as $e
-   | pass_parts[] as $part
+  "| rock | particles | pass | share of the step | flops per step | compulsory bytes per step | intensity (flop/B) | achieved | attainable (roofline) | achieved / attainable | side of the ridge |",
+  "|---|---|---|---|---|---|---|---|---|---|---|",
+  ((((bench_entries[] | .dim = "2D disc"), (sphere_entries[] | .dim = "3D sphere")) | select(.t == 1)) as $e
+  | pass_parts[] as $part
    | ($e["flops:" + $part]) as $f | ($e["bytes:" + $part]) as $b
    | select($f != null and $b != null)
    | ($e.cpu_time * 1e-3 * $e["%" + $part] / 100) as $time
    | ($f / $b) as $ai
    | ([peak_flops(1), $ai * bandwidth(1)] | min) as $roof
-   | [($e.particles | round | commas), ($part | pass_label), ($e["%" + $part] | pct),
+   | [$e.dim, ($e.particles | round | commas), ($part | pass_label), ($e["%" + $part] | pct),
       ($f | mega), ($b / 1e6 | s3) + " MB", ($ai | s3), ($f / $time | giga) + "flop/s",
       ($roof | giga) + "flop/s", ($f / $time / $roof * 100 | pct),
       (if $ai > peak_flops(1) / bandwidth(1) then "arithmetic" else "memory" end)] | row);

@@ -79,7 +79,7 @@ load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 # ------------------------------------------------------------------ 1. the solver bench
 run_solver_bench() {
   local filter
-  filter="particles:($(tr ' ' '|' <<< "$BENCH_SIZES"))/"
+  filter="particles:($(tr ' ' '|' <<< "$BENCH_SIZES"))/|BM_SphereStep"  # the 3D sphere: for the roofline
   progress "solver bench: $BENCH_SIZES particles x 1, 2 threads, $REPS repetitions"
   "$BENCH" --benchmark_filter="$filter" --benchmark_repetitions="$REPS" \
     --benchmark_report_aggregates_only=true \
@@ -243,7 +243,10 @@ $(section machine_table)
 
 Each neighbour pass's floating-point operations are counted by hand from its pair functions and
 its bytes are the compulsory traffic (every array it touches streamed once; the neighbours'
-particle data then comes from cache): bench/pass_model.hpp says how each is counted. A pass's
+particle data then comes from cache): bench/pass_model.hpp says how each is counted (the Pi_ij
+pass as if every pair approached: an upper bound, since receding pairs stop after one test). The
+3D rows are the solver bench's \`BM_SphereStep\`: 10 steps of the peer bench's sandstone sphere
+(bench/peers/sphere.toml, about 20,000 particles, all of the paper's physics) from 20 steps in. A pass's
 time is its share of the 1-thread step (the solver's accounting) times the step's **CPU time**,
 not its wall time, so that a core taken by another process does not count against the pass.
 The attainable rate at a pass's arithmetic intensity I is min(multiply-add rate, I x
