@@ -3,7 +3,8 @@ file(GLOB_RECURSE SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(sphfrac_sim ${SIM_SOURCES})
 target_include_directories(sphfrac_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphfrac_sim PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog OpenMP::OpenMP_CXX
-                      PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 nlohmann_json::nlohmann_json PkgConfig::PLPLOT)
+                      PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 nlohmann_json::nlohmann_json PkgConfig::PLPLOT
+                             CGAL::CGAL)  # CGAL only in sim/geometry/{outlines,mesh_shape}.cpp
 target_compile_definitions(sphfrac_sim PUBLIC SPDLOG_FMT_EXTERNAL)
 
 # The commit goes into every output file so results can be traced (sim/build_id.cmake, at every

@@ -50,6 +50,9 @@ Particles<D> make_particles(const Scene& scene) {
       const Vec<D> r = p.x[i] - centre;  // rigid rotation about z: v += omega x r
       p.v[i][0] += -body.angular_velocity * r[1];
       p.v[i][1] += body.angular_velocity * r[0];
+      for (int a = 0; a < D; ++a)  // affine part: v += G (x - origin)
+        for (int c = 0; c < D; ++c)
+          p.v[i][a] += body.initial_velocity_gradient[a][c] * (p.x[i][c] - body.velocity_origin[c]);
       bool clamp = body.clamp_all;
       for (const auto& box : body.clamp) {
         bool inside = true;

@@ -93,7 +93,7 @@ std::vector<Eigen::Vector3d> fill_rings(const BodyConfig& body, double dx) {
 }  // namespace
 
 std::vector<std::string> allowed_lattices(const std::string& shape, int dimension) {
-  if (dimension == 3 && (shape == "sphere" || shape == "box")) return {"cubic"};
+  if (dimension == 3 && (shape == "sphere" || shape == "box" || shape == "mesh")) return {"cubic"};
   if (dimension != 2) return {};
   if (shape == "disc" || shape == "annulus") return {"square", "hexagonal", "rings"};
   if (shape == "rectangle" || shape == "polygon") return {"square", "hexagonal"};

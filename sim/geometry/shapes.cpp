@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sim/geometry/mesh_shape.hpp"
+
 namespace sim {
 namespace {
 
@@ -40,6 +42,7 @@ Shape::Kind kind_of(const std::string& shape, int dimension) {
   } else if (dimension == 3) {
     if (shape == "sphere") return Shape::Kind::sphere;
     if (shape == "box") return Shape::Kind::box;
+    if (shape == "mesh") return Shape::Kind::mesh;
   }
   throw std::invalid_argument("shape \"" + shape + "\" is not available in " + std::to_string(dimension) +
                               "D");
@@ -50,8 +53,9 @@ Eigen::Vector3d vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}
 }  // namespace
 
 const std::vector<std::string>& known_shapes(int dimension) {
-  static const std::vector<std::string> two{"disc", "annulus", "rectangle", "polygon"};
-  static const std::vector<std::string> three{"sphere", "box"};
+  static const std::vector<std::string> two{"disc",    "annulus",         "rectangle",
+                                            "polygon", "regular_polygon", "rock"};
+  static const std::vector<std::string> three{"sphere", "box", "convex_polyhedron", "mesh"};
   static const std::vector<std::string> none;
   return dimension == 2 ? two : dimension == 3 ? three : none;
 }
@@ -129,6 +133,8 @@ double body_area(const BodyConfig& body, int dimension) {
       return 4.0 / 3.0 * pi * body.radius * body.radius * body.radius;
     case Shape::Kind::box:
       return body.size[0] * body.size[1] * body.size[2];
+    case Shape::Kind::mesh:
+      return surface_volume(body.surface);
   }
   return 0.0;
 }
@@ -167,6 +173,17 @@ Shape::Shape(const BodyConfig& body, int dimension) : kind_(kind_of(body.shape, 
       rot_ = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       break;
     }
+    case Kind::mesh: {
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+      for (const auto& p : body.surface.points) {
+        lo = lo.cwiseMin(vec3(p) - origin_);
+        hi = hi.cwiseMax(vec3(p) - origin_);
+      }
+      box_centre_ = 0.5 * (lo + hi);
+      half_extent_ = 0.5 * (hi - lo);
+      inside_ = std::make_shared<const SurfaceInside>(body.surface);
+      break;
+    }
   }
   if (dimension == 2) {
     origin_[2] = 0.0;
@@ -203,6 +220,8 @@ bool Shape::contains_local(const Eigen::Vector3d& q) const {
       return (q.cwiseAbs() - half_extent_).maxCoeff() < -tol_;
     case Kind::polygon:
       return point_in_polygon(local_vertices_, q[0], q[1]) && edge_distance(q) > tol_;
+    case Kind::mesh:
+      return (*inside_)(to_world(q));
   }
   return false;
 }

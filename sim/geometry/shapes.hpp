@@ -3,6 +3,7 @@
 // Pure geometry on BodyConfig; no lattice or TOML knowledge.
 #include <Eigen/Dense>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,11 @@
 namespace sim {
 
 using Polygon2 = std::vector<std::array<double, 2>>;
+class SurfaceInside;  // sim/geometry/mesh_shape.hpp
 
-/// Shape names a body may use in a dimension (2: disc annulus rectangle polygon; 3: sphere box).
+/// Shape names a scene may give in a dimension (2: disc annulus rectangle polygon regular_polygon
+/// rock; 3: sphere box convex_polyhedron mesh). The loader turns regular_polygon and rock into
+/// "polygon" and convex_polyhedron into "mesh"; Shape and body_area take the built names only.
 const std::vector<std::string>& known_shapes(int dimension);
 
 /// Shoelace area: positive when the vertices run counter-clockwise.
@@ -31,7 +35,7 @@ double body_area(const BodyConfig& body, int dimension);
 /// turned by rotation_deg about z. Lattices are laid out in this frame so rotated edges stay straight.
 class Shape {
  public:
-  enum class Kind { disc, annulus, rectangle, polygon, sphere, box };
+  enum class Kind { disc, annulus, rectangle, polygon, sphere, box, mesh };
 
   /// Throws std::invalid_argument for a shape name not valid in `dimension`.
   Shape(const BodyConfig& body, int dimension);
@@ -57,9 +61,10 @@ class Shape {
   Eigen::Matrix3d rot_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d box_centre_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d half_extent_ = Eigen::Vector3d::Zero();
-  double tol_ = 0.0;                 // boundary tolerance, relative to the shape size
-  double r_in_ = 0.0, r_out_ = 0.0;  // disc/sphere use r_out_
-  Polygon2 local_vertices_;          // polygon, relative to its centroid
+  double tol_ = 0.0;                             // boundary tolerance, relative to the shape size
+  double r_in_ = 0.0, r_out_ = 0.0;              // disc/sphere use r_out_
+  Polygon2 local_vertices_;                      // polygon, relative to its centroid
+  std::shared_ptr<const SurfaceInside> inside_;  // mesh (world coordinates); shared by copies
 };
 
 }  // namespace sim

@@ -65,7 +65,8 @@ double dot(const std::array<double, 3>& a, const Eigen::Vector3d& b) {
 std::string size_key(const BodyConfig& b) {
   if (b.shape == "disc" || b.shape == "sphere") return "radius";
   if (b.shape == "annulus") return "outer_radius";
-  if (b.shape == "polygon") return "vertices";
+  if (b.shape == "polygon") return b.shape_file.empty() ? "vertices" : "vertices_file";
+  if (b.shape == "mesh") return b.shape_file.empty() ? "radius" : "scale";
   return "size";
 }
 
@@ -101,6 +102,11 @@ double lowest_outline(const BodyConfig& b, int dim, const PlateConfig& plate) {
                               g[1] + std::sin(a) * x + std::cos(a) * y, 0);
       lowest = std::min(lowest, n.dot(w - p));
     }
+    return lowest;
+  }
+  if (b.shape == "mesh") {
+    for (const auto& v : b.surface.points)
+      lowest = std::min(lowest, n.dot(Eigen::Vector3d(v[0], v[1], v[2]) - p));
     return lowest;
   }
   const Shape shape(b, dim);  // rectangle, box: the corners of the turned box

@@ -36,11 +36,21 @@ struct BoxRegion {
   std::array<double, 3> min{}, max{};
 };
 
+/// A closed, outward-oriented triangle surface in world coordinates (shape "mesh"). Plain data: the
+/// CGAL types stay inside sim/geometry/mesh_shape.cpp.
+struct TriangleSurface {
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::uint32_t, 3>>
+      triangles;  ///< indices into points, counter-clockwise seen from outside
+};
+
 struct BodyConfig {
   std::string name;
-  std::string material;            ///< name of a MaterialConfig
-  std::string shape;               ///< "disc", "annulus", "rectangle", "polygon" (2D); "sphere", "box" (3D)
-  std::array<double, 3> center{};  ///< centre (disc, annulus, rectangle, sphere, box)
+  std::string material;  ///< name of a MaterialConfig
+  /// "disc", "annulus", "rectangle", "polygon" (2D); "sphere", "box", "mesh" (3D). The scene loader
+  /// turns "regular_polygon" and "rock" into "polygon", "convex_polyhedron" into "mesh".
+  std::string shape;
+  std::array<double, 3> center{};  ///< centre (disc, annulus, rectangle, sphere, box); centroid (mesh)
   double radius = 0.0;             ///< disc, sphere
   double inner_radius = 0.0;       ///< annulus
   double outer_radius = 0.0;       ///< annulus
@@ -50,9 +60,14 @@ struct BodyConfig {
   std::string lattice = "square";    ///< "square", "hexagonal", "rings" (disc/annulus only); 3D: "cubic"
   std::array<double, 3> velocity{};  ///< initial translation velocity
   double angular_velocity = 0.0;     ///< initial rigid rotation about the centre (rad/s, about z)
-  std::vector<BoxRegion> clamp;      ///< particles inside any region are held fixed
-  bool clamp_all = false;            ///< the whole body is held fixed
-  double initial_damage = 0.0;       ///< damage D in [0, 1] the body starts with (needs the "damage" term)
+  /// Affine initial velocity: v(x) = velocity + G (x - velocity_origin) (+ the angular_velocity part).
+  std::array<std::array<double, 3>, 3> initial_velocity_gradient{};
+  std::array<double, 3> velocity_origin{};  ///< resolved by the loader; default the body centre (centroid)
+  TriangleSurface surface;                  ///< "mesh"
+  std::string shape_file;                   ///< vertices_file or mesh_file as opened (for messages)
+  std::vector<BoxRegion> clamp;             ///< particles inside any region are held fixed
+  bool clamp_all = false;                   ///< the whole body is held fixed
+  double initial_damage = 0.0;  ///< damage D in [0, 1] the body starts with (needs the "damage" term)
 };
 
 struct ElasticityConfig {

@@ -11,10 +11,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
 #include "sim/geometry/lattice.hpp"
+#include "sim/geometry/mesh_shape.hpp"
+#include "sim/geometry/outlines.hpp"
 #include "sim/geometry/shapes.hpp"
 #include "sim/scene/plausibility.hpp"
 
@@ -39,6 +42,8 @@ constexpr double kMaxSmoothingFactor = 10.0;
 /// A polygon body with more vertices than this is generated data gone wrong (the simplicity check is
 /// quadratic in the count).
 constexpr std::size_t kMaxPolygonVertices = 10000;
+/// Random points for a rock or a convex polyhedron: more is generated data gone wrong.
+constexpr long long kMaxShapePoints = 100000;
 /// A scene file is a short text; anything this large is the wrong file.
 constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
 
@@ -309,26 +314,130 @@ BoxRegion read_clamp_box(const Section& s) {
   return r;
 }
 
-std::vector<std::array<double, 2>> read_vertices(const Section& s) {
-  if (!s.has("vertices")) s.missing("vertices");
-  std::vector<std::array<double, 2>> v;
+// The checks every polygon body passes, whatever made its vertices; `key` names their source.
+void check_polygon(const Section& s, std::string_view key, const Polygon2& v) {
+  if (v.size() < 3) s.fail(key, fmt::format("a polygon needs at least 3 vertices, got {}", v.size()));
+  if (v.size() > kMaxPolygonVertices)
+    s.fail(key, fmt::format("{} vertices is more than the {} a polygon body may have", v.size(),
+                            kMaxPolygonVertices));
+  if (!polygon_is_simple(v))
+    s.fail(key, "polygon is self-intersecting or has a repeated vertex (do not repeat the first vertex)");
+  const double area = polygon_signed_area(v);
+  if (area < 0.0) s.fail(key, "vertices run clockwise; list them counter-clockwise");
+  if (!(area > 0.0)) s.fail(key, "polygon has zero area");
+}
+
+Polygon2 read_vertices(const Section& s) {
+  Polygon2 v;
   for (const auto& e : s.array("vertices")) {
     const auto* p = e.as_array();
     if (!p || p->size() != 2) s.fail("vertices", "each vertex must be [x, y]; found " + text(e));
     v.push_back({to_number(s.ctx(), *p->get(0), s.key("vertices")),
                  to_number(s.ctx(), *p->get(1), s.key("vertices"))});
   }
-  if (v.size() < 3) s.fail("vertices", fmt::format("a polygon needs at least 3 vertices, got {}", v.size()));
-  if (v.size() > kMaxPolygonVertices)
-    s.fail("vertices", fmt::format("{} vertices is more than the {} a polygon body may have", v.size(),
-                                   kMaxPolygonVertices));
-  if (!polygon_is_simple(v))
-    s.fail("vertices",
-           "polygon is self-intersecting or has a repeated vertex (do not repeat the first vertex)");
-  const double area = polygon_signed_area(v);
-  if (area < 0.0) s.fail("vertices", "vertices run clockwise; list them counter-clockwise");
-  if (!(area > 0.0)) s.fail("vertices", "polygon has zero area");
+  check_polygon(s, "vertices", v);
   return v;
+}
+
+// A file a scene names is found relative to the scene file's folder (absolute paths as they are).
+std::string beside_scene(const Ctx& c, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  return p.is_absolute() ? path : (fs::path(c.file).parent_path() / p).lexically_normal().string();
+}
+
+// A string key naming a file; returns the path as opened.
+std::string file_key(const Section& s, std::string_view k) {
+  const std::string path = s.string(k).value_or("");
+  if (!s.has(k)) s.missing(k);
+  if (path.empty()) s.fail(k, "must name a file");
+  return beside_scene(s.ctx(), path);
+}
+
+void read_polygon(const Section& s, BodyConfig& b) {
+  if (s.has("vertices") && s.has("vertices_file"))
+    s.fail("vertices_file", "give vertices or vertices_file, not both");
+  if (!s.has("vertices") && !s.has("vertices_file"))
+    s.missing("vertices", "give vertices = [[x, y], ...] or vertices_file = \"path\"");
+  if (s.has("vertices")) {
+    b.vertices = read_vertices(s);
+    return;
+  }
+  b.shape_file = file_key(s, "vertices_file");
+  try {
+    b.vertices = read_vertex_file(b.shape_file);
+  } catch (const OutlineFileError& e) {
+    s.fail("vertices_file", e.what());
+  }
+  check_polygon(s, "vertices_file", b.vertices);
+}
+
+long long integer_in(const Section& s, std::string_view k, long long def, long long lo, long long hi) {
+  const long long v = s.integer(k).value_or(def);
+  if (v < lo || v > hi) s.fail(k, fmt::format("must be an integer in [{}, {}]", lo, hi));
+  return v;
+}
+
+std::array<double, 2> centre_2d(const BodyConfig& b) { return {b.center[0], b.center[1]}; }
+
+void read_regular_polygon(const Section& s, BodyConfig& b) {
+  if (!s.has("sides")) s.missing("sides", "an integer >= 3");
+  const auto sides =
+      static_cast<int>(integer_in(s, "sides", 0, 3, static_cast<long long>(kMaxPolygonVertices)));
+  // area wins over radius, so a study can turn a disc scene (which keeps its radius) into polygons
+  // of a given area with --set alone.
+  if (!s.has("area") && !s.has("radius")) s.missing("area", "give area (m^2) or radius (circumradius, m)");
+  const double r =
+      s.has("area") ? regular_polygon_circumradius(sides, s.positive("area")) : s.positive("radius");
+  b.vertices = regular_polygon(sides, r, centre_2d(b));
+  check_polygon(s, "sides", b.vertices);
+}
+
+void read_rock(const Section& s, BodyConfig& b) {
+  RockOutline rock;
+  rock.seed = static_cast<std::uint64_t>(integer_in(s, "seed", 1, 0, std::numeric_limits<long long>::max()));
+  rock.points = static_cast<int>(integer_in(s, "points", rock.points, 3, kMaxShapePoints));
+  rock.roughness = s.number("roughness", 0.2);
+  if (!(rock.roughness >= 0.0 && rock.roughness < 1.0)) s.fail("roughness", "must lie in [0, 1)");
+  rock.radius = s.positive("radius");
+  try {
+    b.vertices = rock_outline(rock, centre_2d(b));
+  } catch (const std::invalid_argument& e) {
+    s.fail("seed", e.what());
+  }
+  check_polygon(s, "seed", b.vertices);
+}
+
+// A surface is placed with its volume centroid at `center` when given, else left where it is.
+void place_surface(const Section& s, BodyConfig& b, TriangleSurface surface) {
+  const Eigen::Vector3d c = surface_centroid(surface);
+  if (s.has("center"))
+    surface = translated(std::move(surface), Eigen::Vector3d(b.center[0], b.center[1], b.center[2]) - c);
+  else
+    b.center = {c[0], c[1], c[2]};
+  b.surface = std::move(surface);
+}
+
+void read_convex_polyhedron(const Section& s, BodyConfig& b) {
+  const auto seed =
+      static_cast<std::uint64_t>(integer_in(s, "seed", 1, 0, std::numeric_limits<long long>::max()));
+  const auto points = static_cast<int>(integer_in(s, "points", 24, 4, kMaxShapePoints));
+  const double radius = s.positive("radius");
+  try {
+    place_surface(s, b, random_convex_polyhedron(seed, points, radius));
+  } catch (const MeshError& e) {
+    s.fail("seed", e.what());
+  }
+}
+
+void read_mesh(const Section& s, BodyConfig& b) {
+  b.shape_file = file_key(s, "mesh_file");
+  const double scale = s.positive("scale", 1.0);
+  try {
+    place_surface(s, b, read_surface_file(b.shape_file, scale));
+  } catch (const MeshError& e) {
+    s.fail("mesh_file", e.what());
+  }
 }
 
 // Shape-specific keys, so that e.g. `radius` on a rectangle is reported rather than ignored.
@@ -336,7 +445,11 @@ Names shape_keys(const std::string& shape) {
   if (shape == "disc" || shape == "sphere") return {"center", "radius"};
   if (shape == "annulus") return {"center", "inner_radius", "outer_radius"};
   if (shape == "rectangle" || shape == "box") return {"center", "size", "rotation_deg"};
-  if (shape == "polygon") return {"vertices", "rotation_deg"};
+  if (shape == "polygon") return {"vertices", "vertices_file", "rotation_deg"};
+  if (shape == "regular_polygon") return {"center", "sides", "area", "radius", "rotation_deg"};
+  if (shape == "rock") return {"center", "seed", "points", "roughness", "radius", "rotation_deg"};
+  if (shape == "convex_polyhedron") return {"center", "seed", "points", "radius"};
+  if (shape == "mesh") return {"center", "mesh_file", "scale"};
   return {};
 }
 
@@ -356,9 +469,48 @@ void read_shape(const Section& s, BodyConfig& b) {
     for (int d = 0; d < dim; ++d)
       if (!(b.size[d] > 0.0)) s.fail("size", "every side must be > 0");
   } else if (b.shape == "polygon") {
-    b.vertices = read_vertices(s);
+    read_polygon(s, b);
+  } else if (b.shape == "regular_polygon") {
+    read_regular_polygon(s, b);
+  } else if (b.shape == "rock") {
+    read_rock(s, b);
+  } else if (b.shape == "convex_polyhedron") {
+    read_convex_polyhedron(s, b);
+  } else if (b.shape == "mesh") {
+    read_mesh(s, b);
   }
   b.rotation_deg = s.number("rotation_deg", b.rotation_deg);
+  // Generated outlines and surfaces are built shapes from here on.
+  if (b.shape == "regular_polygon" || b.shape == "rock") b.shape = "polygon";
+  if (b.shape == "convex_polyhedron") b.shape = "mesh";
+}
+
+// The body centre an affine velocity field turns about by default: a polygon's area centroid.
+std::array<double, 3> default_velocity_origin(const BodyConfig& b) {
+  if (b.shape != "polygon") return b.center;
+  const auto c = polygon_centroid(b.vertices);
+  return {c[0], c[1], 0.0};
+}
+
+// initial_velocity_gradient: a dim x dim array of numbers, G[i][j] = dv_i/dx_j (1/s).
+void read_affine_velocity(const Section& s, BodyConfig& b) {
+  const int dim = s.ctx().dim;
+  b.velocity_origin = s.vector("velocity_origin").value_or(default_velocity_origin(b));
+  if (!s.has("initial_velocity_gradient")) {
+    if (s.has("velocity_origin")) s.fail("velocity_origin", "needs initial_velocity_gradient");
+    return;
+  }
+  const std::string want = fmt::format("expected {0} rows of {0} numbers, [[dvx/dx, dvx/dy{1}], ...] in 1/s",
+                                       dim, dim == 3 ? ", dvx/dz" : "");
+  const auto& rows = s.array("initial_velocity_gradient");
+  if (rows.size() != static_cast<std::size_t>(dim)) s.fail("initial_velocity_gradient", want);
+  for (int i = 0; i < dim; ++i) {
+    const auto* row = rows.get(i)->as_array();
+    if (!row || row->size() != static_cast<std::size_t>(dim)) s.fail("initial_velocity_gradient", want);
+    for (int j = 0; j < dim; ++j)
+      b.initial_velocity_gradient[i][j] =
+          to_number(s.ctx(), *row->get(j), s.key("initial_velocity_gradient"));
+  }
 }
 
 BodyConfig read_body(const Section& s, std::size_t index) {
@@ -370,10 +522,21 @@ BodyConfig read_body(const Section& s, std::size_t index) {
   if (!contains(shapes, b.shape))
     s.fail("shape", fmt::format("unknown shape in {}D; allowed: {}", dim, list(shapes)));
 
-  Names allowed{"name",      "material", "shape",         "lattice", "velocity", "angular_velocity",
-                "clamp_all", "clamp",    "initial_damage"};
+  Names allowed{"name",
+                "material",
+                "shape",
+                "lattice",
+                "velocity",
+                "angular_velocity",
+                "initial_velocity_gradient",
+                "velocity_origin",
+                "clamp_all",
+                "clamp",
+                "initial_damage"};
   for (const auto& k : shape_keys(b.shape)) allowed.push_back(k);
-  s.allow(allowed, {"center", "radius", "inner_radius", "outer_radius", "size", "rotation_deg", "vertices"},
+  s.allow(allowed,
+          {"center", "radius", "inner_radius", "outer_radius", "size", "rotation_deg", "vertices",
+           "vertices_file", "sides", "area", "seed", "points", "roughness", "mesh_file", "scale"},
           "not used by shape \"" + b.shape + "\"");
 
   b.name = s.string("name").value_or(fmt::format("body{}", index));
@@ -387,6 +550,7 @@ BodyConfig read_body(const Section& s, std::size_t index) {
            fmt::format("not available for shape \"{}\" in {}D; allowed: {}", b.shape, dim, list(lattices)));
   b.velocity = s.vector("velocity").value_or(b.velocity);
   b.angular_velocity = s.number("angular_velocity", b.angular_velocity);
+  read_affine_velocity(s, b);
   b.clamp_all = s.boolean("clamp_all").value_or(b.clamp_all);
   b.initial_damage = s.number("initial_damage", b.initial_damage);
   if (!(b.initial_damage >= 0.0 && b.initial_damage <= 1.0)) s.fail("initial_damage", "must lie in [0, 1]");
@@ -621,7 +785,8 @@ void check_particle_counts(const Ctx& c, const Scene& s) {
     if (!surely_holds_particles(s.bodies[i], c.dim, s.spacing) &&
         count_particles(s.bodies[i], c.dim, s.spacing) == 0)
       c.fail(fmt::format("bodies.{}", i), s.bodies[i].name,
-             fmt::format("contains no particles at spacing {} m (body smaller than the spacing)", s.spacing));
+             fmt::format("contains no particles at spacing {} m (body smaller than the spacing){}", s.spacing,
+                         s.bodies[i].shape_file.empty() ? "" : "; shape from " + s.bodies[i].shape_file));
 }
 
 void check_output_dir(const Ctx& c, const std::string& dir) {
