@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/build.hpp"
+#include "sim/scene/scene_toml.hpp"
 #include "tests/support/scenes.hpp"
 #include "tests/support/tolerance.hpp"
 
@@ -80,6 +81,26 @@ TEST(AffineVelocity, PureSpinGivesNoStrainRate) {
               worst_drho);
   EXPECT_LT(worst_stress, 1e-10);  // everywhere, free edges included
   EXPECT_LT(worst_drho, 1e-10);
+}
+
+TEST(AffineVelocity, UniaxialStrainRateCaseGivesItsKnownContinuityRate) {
+  const auto scene =
+      sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/cases/validation/uniaxial_strain_rate.toml",
+                      {"output.dir=" + ::testing::TempDir() + "sphfrac-uniaxial"});
+  const double e = scene.bodies[0].initial_velocity_gradient[0][0];
+  ASSERT_GT(e, 0.0);
+  auto solver = sim::build_solver<2>(scene);
+  solver->step();
+  const auto& p = solver->particles();
+  const double expected = -scene.materials[0].density * e, half_w = 0.02, half_h = 0.01,
+               margin = 4 * scene.spacing;
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (std::abs(p.x[i][0]) < half_w - margin && std::abs(p.x[i][1]) < half_h - margin) {
+      EXPECT_REL("drho/dt", p.drho[i], expected, 5e-3);
+      ++checked;
+    }
+  EXPECT_GT(checked, 200u);
 }
 
 }  // namespace
