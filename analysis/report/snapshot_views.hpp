@@ -10,7 +10,7 @@ namespace analysis {
 
 struct SnapshotView {
   std::string name;                  ///< file-name part: "" (2D), "slice", "projection"
-  std::string caption;               ///< said in the picture's title, e.g. "slice |z - 20.0 mm| < 2.0 mm"
+  std::string caption;               ///< said in the picture's title, short, e.g. "slice |z-20.0|<2.0 mm"
   std::vector<std::size_t> members;  ///< particles drawn, indices into the set
   double radius = 0.0;               ///< disc radius (m); 0: the plot's own choice
 };

@@ -41,7 +41,7 @@ TEST(SnapshotViews, ThreeDimensionalSetIsASliceAndAProjection) {
   ASSERT_EQ(odd.size(), 2u);
   EXPECT_EQ(odd[0].name, "slice");
   EXPECT_EQ(odd[0].members.size(), 25u);
-  EXPECT_NE(odd[0].caption.find("|z - 102.0 mm| < 1.0 mm"), std::string::npos) << odd[0].caption;
+  EXPECT_NE(odd[0].caption.find("slice |z-102.0|<1.0 mm"), std::string::npos) << odd[0].caption;
   EXPECT_EQ(odd[1].name, "projection");
   EXPECT_EQ(odd[1].members.size(), 125u);
   EXPECT_DOUBLE_EQ(odd[1].radius, 0.0005);
