@@ -1,4 +1,4 @@
-# pvbatch read_xdmf.py RUN.xdmf FRAMES PARTICLES: ParaView's XDMF reader opens the index of a run
+# pvbatch read_xdmf.py RUN.xdmf FRAMES PARTICLES [DIMENSION]: ParaView's XDMF reader opens the index of a run
 # (frame files referenced as RUN.frames/NNNNNN.h5:/field) with every frame and particle.
 import sys
 
@@ -19,4 +19,7 @@ names = [data.GetPointData().GetArrayName(i) for i in range(data.GetPointData().
 assert data.GetNumberOfPoints() == particles, f"{data.GetNumberOfPoints()} points, expected {particles}"
 for name in ("id", "velocity", "damage"):
     assert name in names, f"no point array {name}: {names}"
+if len(sys.argv) > 4 and sys.argv[4] == "3":
+    bounds = data.GetBounds()
+    assert bounds[5] > bounds[4], f"a 3D run with no z extent: bounds {bounds}"
 print(f"paraview: {len(times)} frames, {data.GetNumberOfPoints()} particles, arrays {names}")
