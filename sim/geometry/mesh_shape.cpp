@@ -15,9 +15,11 @@
 #include <CGAL/convex_hull_3.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <numeric>
 #include <random>
 
 #include "sim/geometry/seeded_draw.hpp"
@@ -28,6 +30,28 @@ namespace {
 namespace PMP = CGAL::Polygon_mesh_processing;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+// Points sorted, each triangle starting at its smallest index (orientation kept), triangles
+// sorted: CGAL's hull comes out in an order that can change from run to run, and the volume (so
+// the particle mass) is summed in this order, so one surface must always give the same bits.
+TriangleSurface canonical(const TriangleSurface& in) {
+  std::vector<std::uint32_t> order(in.points.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return in.points[a] < in.points[b]; });
+  TriangleSurface out;
+  std::vector<std::uint32_t> new_index(in.points.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) {
+    new_index[order[k]] = k;
+    out.points.push_back(in.points[order[k]]);
+  }
+  for (const auto& t : in.triangles) {
+    std::array<std::uint32_t, 3> u{new_index[t[0]], new_index[t[1]], new_index[t[2]]};
+    std::rotate(u.begin(), std::min_element(u.begin(), u.end()), u.end());
+    out.triangles.push_back(u);
+  }
+  std::sort(out.triangles.begin(), out.triangles.end());
+  return out;
+}
 
 TriangleSurface to_surface(const Mesh& m) {
   TriangleSurface s;
@@ -43,7 +67,7 @@ TriangleSurface to_surface(const Mesh& m) {
     for (const auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = index[v.idx()];
     s.triangles.push_back(t);
   }
-  return s;
+  return canonical(s);
 }
 
 Mesh to_mesh(const TriangleSurface& s) {

@@ -9,6 +9,14 @@
 
 namespace testing_support {
 
+/// The terms and the one material most parser tests share (glass, elastic only).
+inline const std::string kGlassTermsAndMaterial = R"(terms = ["continuity", "elasticity"]
+[materials.glass]
+density = 2500
+bulk_modulus = 40e9
+shear_modulus = 30e9
+)";
+
 /// Replace the first occurrence of `from` (which must exist) with `to`.
 inline std::string edit(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);

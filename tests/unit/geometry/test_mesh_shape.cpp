@@ -133,8 +133,12 @@ TEST(MeshShape, OpenSelfIntersectingAndUnreadableMeshesAreRefusedWithTheReason) 
 
 TEST(MeshShape, ConvexPolyhedronVolumeMatchesTheLatticeCount) {
   const auto s = sim::random_convex_polyhedron(5, 40, 0.02);
-  EXPECT_EQ(s.points.size(), sim::random_convex_polyhedron(5, 40, 0.02).points.size());
-  EXPECT_EQ(s.points, sim::random_convex_polyhedron(5, 40, 0.02).points);  // deterministic
+  // The same bits every time (CGAL's hull order alone varies between calls; the surface is sorted).
+  for (int k = 0; k < 20; ++k) {
+    const auto again = sim::random_convex_polyhedron(5, 40, 0.02);
+    ASSERT_EQ(again.points, s.points);
+    ASSERT_EQ(again.triangles, s.triangles);
+  }
   EXPECT_NE(s.points, sim::random_convex_polyhedron(6, 40, 0.02).points);
   const double volume = sim::surface_volume(s);
   EXPECT_GT(volume, 0.0);

@@ -51,10 +51,7 @@ TEST(RegularPolygon, LatticeFillCountMatchesAreaOverCellArea) {
 }
 
 TEST(Rock, SameSeedSameOutlineOtherSeedOther) {
-  sim::RockOutline rock;
-  rock.seed = 42;
-  rock.radius = 0.05;
-  rock.roughness = 0.4;
+  sim::RockOutline rock{.seed = 42, .roughness = 0.4, .radius = 0.05};
   const auto a = sim::rock_outline(rock, {0.0, 0.1});
   const auto b = sim::rock_outline(rock, {0.0, 0.1});
   EXPECT_EQ(a, b);
@@ -70,21 +67,14 @@ TEST(Rock, SameSeedSameOutlineOtherSeedOther) {
 TEST(Rock, OutlineForASeedIsPinned) {
   // Values computed once; mt19937_64's stream is fixed by the standard and the draws avoid
   // std::uniform_real_distribution, so every standard library must give these.
-  sim::RockOutline rock;
-  rock.seed = 7;
-  rock.radius = 1.0;
-  rock.roughness = 0.3;
-  const auto v = sim::rock_outline(rock, {0.0, 0.0});
+  const auto v = sim::rock_outline({.seed = 7, .roughness = 0.3, .radius = 1.0}, {0.0, 0.0});
   ASSERT_EQ(v.size(), 28u);
   EXPECT_REL("x0", v[0][0], -0.75323623595116329, 1e-12);
   EXPECT_REL("y0", v[0][1], -0.48198250780508239, 1e-12);
 }
 
 TEST(Rock, RoughnessAddsJitteredPointsAndKeepsItSimple) {
-  sim::RockOutline rock;
-  rock.radius = 0.05;
-  rock.points = 30;
-  rock.roughness = 0.0;
+  sim::RockOutline rock{.points = 30, .roughness = 0.0, .radius = 0.05};
   const auto smooth = sim::rock_outline(rock, {0, 0});
   rock.roughness = 0.9;
   for (std::uint64_t seed = 1; seed <= 50; ++seed) {

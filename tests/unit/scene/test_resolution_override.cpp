@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "sim/scene/scene_toml.hpp"
+#include "tests/support/scene_error.hpp"
 #include "tests/support/tolerance.hpp"
 
 namespace {
@@ -13,12 +14,7 @@ namespace {
 const std::string kFile = "cases/test/resolution.toml";
 
 std::string scene(const std::string& resolution) {
-  return resolution + R"(
-terms = ["continuity", "elasticity"]
-[materials.glass]
-density = 2500
-bulk_modulus = 40e9
-shear_modulus = 30e9
+  return resolution + "\n" + testing_support::kGlassTermsAndMaterial + R"(
 [[bodies]]
 material = "glass"
 shape = "disc"

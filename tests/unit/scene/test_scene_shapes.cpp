@@ -25,13 +25,8 @@ std::string folder() {
 const std::string kScene = folder() + "scene.toml";  // relative shape files are found beside it
 
 std::string scene(int dim, const std::string& body) {
-  return "dimension = " + std::to_string(dim) + R"(
-spacing = 0.001
-terms = ["continuity", "elasticity"]
-[materials.glass]
-density = 2500
-bulk_modulus = 40e9
-shear_modulus = 30e9
+  return "dimension = " + std::to_string(dim) + "\nspacing = 0.001\n" +
+         testing_support::kGlassTermsAndMaterial + R"(
 [[bodies]]
 material = "glass"
 )" + body +

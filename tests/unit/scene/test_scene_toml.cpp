@@ -101,13 +101,7 @@ fields = ["velocity", "damage"]
 
 // A small scene with only the required keys.
 std::string minimal_scene() {
-  return R"(
-spacing = 0.005
-terms = ["continuity", "elasticity"]
-[materials.glass]
-density = 2500
-bulk_modulus = 40e9
-shear_modulus = 30e9
+  return "spacing = 0.005\n" + testing_support::kGlassTermsAndMaterial + R"(
 [[bodies]]
 material = "glass"
 shape = "disc"
