@@ -18,7 +18,7 @@ Polygon2 regular_polygon(int sides, double circumradius, const std::array<double
 struct RockOutline {
   std::uint64_t seed = 1;
   int points = 24;         ///< random points whose convex hull is the rock's base outline
-  double roughness = 0.0;  ///< in [0, 1): radial jitter of the extra points on the hull edges
+  double roughness = 0.2;  ///< in [0, 1): radial jitter of the extra points on the hull edges
   double radius = 0.0;     ///< the points are drawn uniformly in a disc of this radius (m)
 };
 

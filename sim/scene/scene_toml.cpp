@@ -397,7 +397,7 @@ void read_rock(const Section& s, BodyConfig& b) {
   RockOutline rock;
   rock.seed = static_cast<std::uint64_t>(integer_in(s, "seed", 1, 0, std::numeric_limits<long long>::max()));
   rock.points = static_cast<int>(integer_in(s, "points", rock.points, 3, kMaxShapePoints));
-  rock.roughness = s.number("roughness", 0.2);
+  rock.roughness = s.number("roughness", rock.roughness);
   if (!(rock.roughness >= 0.0 && rock.roughness < 1.0)) s.fail("roughness", "must lie in [0, 1)");
   rock.radius = s.positive("radius");
   try {
