@@ -9,7 +9,7 @@ set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefin
 # Keeps each scene input fast: the fuzzer finds valid 1e8-particle scenes that take seconds to fill.
 set(SCENE_SOURCES ${PROJECT_SOURCE_DIR}/sim/scene/scene_toml.cpp ${PROJECT_SOURCE_DIR}/sim/geometry/lattice.cpp
                   ${PROJECT_SOURCE_DIR}/sim/geometry/shapes.cpp ${PROJECT_SOURCE_DIR}/sim/geometry/outlines.cpp
-                  ${PROJECT_SOURCE_DIR}/sim/geometry/mesh_shape.cpp)
+                  ${PROJECT_SOURCE_DIR}/sim/geometry/mesh_shape.cpp ${PROJECT_SOURCE_DIR}/sim/scene/plausibility.cpp)
 add_executable(fuzz_scene fuzz_scene.cpp ${SCENE_SOURCES})
 target_compile_definitions(fuzz_scene PRIVATE SPHFRAC_MAX_PARTICLES=2e5)
 target_link_libraries(fuzz_scene PRIVATE tomlplusplus::tomlplusplus fmt::fmt Eigen3::Eigen CGAL::CGAL)

@@ -22,7 +22,7 @@ cmake --build "$BUILD_DIR" -j"$(nproc)" --target fuzz_make_seeds "${TARGETS[@]/#
 
 seeds() {  # committed and generated seed inputs per target
   case $1 in
-    scene) echo cases/paper cases/validation cases/demo ;;
+    scene) echo cases/paper cases/validation cases/demo cases/shapes ;;
     hdf5) "$BUILD_DIR/fuzz/fuzz_make_seeds" "$BUILD_DIR/seeds/hdf5" && echo "$BUILD_DIR/seeds/hdf5" fuzz/seeds/hdf5 ;;
     *) echo "fuzz/seeds/$1" ;;
   esac

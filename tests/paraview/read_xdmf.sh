@@ -10,7 +10,8 @@ frames=$(ls "$dir/disc.frames" | grep -c '^[0-9]*\.h5$')
 "$pvbatch" "$source/tests/paraview/read_xdmf.py" "$dir/disc.xdmf" "$frames" 300
 
 # A 3D run (a convex polyhedron from cases/shapes/): the same reader, and the z extent must be there.
-"$sphfrac" run "$source/cases/shapes/convex_polyhedron.toml" -o "$dir" -q --set spacing=0.004 --set time.end=2e-5 \
+"$sphfrac" run "$source/cases/shapes/convex_polyhedron.toml" -o "$dir" -q --set spacing=0.004 \
+  --set 'bodies.0.center=[0, 0.025, 0]' --set time.end=2e-5 \
   --set output.every=1e-5 --checkpoint-every -1 > /dev/null
 frames=$(ls "$dir/convex_polyhedron.frames" | grep -c '^[0-9]*\.h5$')
 particles=$(grep -o 'NumberOfElements="[0-9]*"' "$dir/convex_polyhedron.xdmf" | head -1 | grep -o '[0-9]*')

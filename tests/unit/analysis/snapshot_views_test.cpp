@@ -53,8 +53,9 @@ TEST(SnapshotViews, SnapshotsOfA3dRunWriteSliceAndProjection) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / "sphfrac-snapshots-3d";
   std::filesystem::remove_all(dir);
   const auto scene = std::string(SPHFRAC_SOURCE_DIR) + "/cases/shapes/convex_polyhedron.toml";
-  const auto run = testing_support::sphfrac({"run", scene, "--set", "time.end=2e-6", "--set", "spacing=0.004",
-                                             "-o", dir.string(), "-q", "--threads", "1"});
+  const auto run =
+      testing_support::sphfrac({"run", scene, "--set", "time.end=2e-6", "--set", "spacing=0.004", "--set",
+                                "bodies.0.center=[0, 0.025, 0]", "-o", dir.string(), "-q", "--threads", "1"});
   ASSERT_EQ(run.code, 0) << run.output;
   const auto files =
       analysis::write_snapshot_pictures((dir / "convex_polyhedron.h5").string(), dir / "pictures", {});
