@@ -74,6 +74,45 @@ TEST(MeshShape, InwardFacingFacesAreTurnedOutwards) {
   EXPECT_REL("volume", sim::surface_volume(s), 1.0, 1e-12);
 }
 
+TEST(MeshShape, AsciiStlTriangleSoupIsWelded) {
+  // STL repeats each corner in every facet; the reader must merge them into a closed surface.
+  const std::string stl = R"(solid tet
+facet normal 0 0 -1
+outer loop
+vertex 0 0 0
+vertex 0 1 0
+vertex 1 0 0
+endloop
+endfacet
+facet normal 0 -1 0
+outer loop
+vertex 0 0 0
+vertex 1 0 0
+vertex 0 0 1
+endloop
+endfacet
+facet normal -1 0 0
+outer loop
+vertex 0 0 0
+vertex 0 0 1
+vertex 0 1 0
+endloop
+endfacet
+facet normal 1 1 1
+outer loop
+vertex 1 0 0
+vertex 0 1 0
+vertex 0 0 1
+endloop
+endfacet
+endsolid tet
+)";
+  const auto s = sim::read_surface_file(write("tet.stl", stl), 0.01);
+  EXPECT_EQ(s.points.size(), 4u);
+  EXPECT_EQ(s.triangles.size(), 4u);
+  EXPECT_REL("volume", sim::surface_volume(s), 1e-6 / 6.0, 1e-12);
+}
+
 TEST(MeshShape, TetrahedronInsideTest) {
   sim::TriangleSurface t;
   t.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
