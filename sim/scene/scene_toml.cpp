@@ -542,12 +542,13 @@ BodyConfig read_body(const Section& s, std::size_t index) {
   b.name = s.string("name").value_or(fmt::format("body{}", index));
   b.material = s.string("material").value_or("");
   if (!s.has("material")) s.missing("material");
+  const std::string given_shape = b.shape;  // read_shape may store it as "polygon" or "mesh"
   read_shape(s, b);
   const Names lattices = allowed_lattices(b.shape, dim);
   b.lattice = s.string("lattice").value_or(dim == 3 ? "cubic" : b.lattice);
   if (!contains(lattices, b.lattice))
-    s.fail("lattice",
-           fmt::format("not available for shape \"{}\" in {}D; allowed: {}", b.shape, dim, list(lattices)));
+    s.fail("lattice", fmt::format("not available for shape \"{}\" in {}D; allowed: {}", given_shape, dim,
+                                  list(lattices)));
   b.velocity = s.vector("velocity").value_or(b.velocity);
   b.angular_velocity = s.number("angular_velocity", b.angular_velocity);
   read_affine_velocity(s, b);

@@ -70,6 +70,12 @@ TEST(SceneShapes, StudyOverridesTurnADiscIntoRegularPolygons) {
   }
 }
 
+TEST(SceneShapes, LatticeErrorNamesTheShapeTheUserGave) {
+  expect_error(scene(2, "shape = \"regular_polygon\"\nsides = 5\narea = 1e-4\nlattice = \"rings\""),
+               "bodies.0.lattice",
+               "not available for shape \"regular_polygon\" in 2D; allowed: square, hexagonal");
+}
+
 TEST(SceneShapes, RegularPolygonErrors) {
   expect_error(scene(2, "shape = \"regular_polygon\"\nsides = 2\narea = 1e-4"), "bodies.0.sides",
                "must be an integer in [3,");
