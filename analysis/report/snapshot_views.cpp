@@ -25,8 +25,7 @@ std::vector<SnapshotView> snapshot_views(const ParticleSet& p) {
     mz += w * p.x[i].z(), m += w;
   }
   const double zc = m > 0.0 ? mz / m : 0.0;
-  SnapshotView slice{
-      "slice", fmt::format("slice |z-{:.1f}|<{:.1f} mm", zc * 1e3, dx * 1e3), {}, 0.5 * dx};
+  SnapshotView slice{"slice", fmt::format("slice |z-{:.1f}|<{:.1f} mm", zc * 1e3, dx * 1e3), {}, 0.5 * dx};
   for (std::size_t i = 0; i < p.size(); ++i)
     if (std::abs(p.x[i].z() - zc) < kSliceHalfWidth * dx) slice.members.push_back(i);
   // Projected lattice columns coincide, so the plot's nearest-neighbour disc size would be zero.
