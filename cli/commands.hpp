@@ -18,5 +18,6 @@ void register_compare(CLI::App& app, ExitCode& code);
 void register_snapshots(CLI::App& app, ExitCode& code);
 void register_converge(CLI::App& app, ExitCode& code);
 void register_stability(CLI::App& app, ExitCode& code);
+void register_study(CLI::App& app, ExitCode& code);
 
 }  // namespace cli

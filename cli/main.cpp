@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   cli::register_snapshots(app, code);
   cli::register_converge(app, code);
   cli::register_stability(app, code);
+  cli::register_study(app, code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

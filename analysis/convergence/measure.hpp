@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "analysis/convergence/study.hpp"
+#include "analysis/io/read_particles.hpp"
 #include "analysis/report/analysis_options.hpp"
+#include "analysis/report/analysis_result.hpp"
 
 namespace analysis::convergence {
 
@@ -24,5 +26,9 @@ std::vector<QuantitySpec> with_exact(std::vector<QuantitySpec> specs,
 /// only in runs without. Spacing, particles, seed and file are filled; wall time and steps are
 /// the caller's. Throws InputError on a bad file.
 RunRecord measure_run(const std::string& h5_path, const AnalysisOptions& options = {});
+
+/// measure_run's quantities of a run already analysed (for callers that keep the result).
+RunRecord record_of(const AnalysisResult& result, const RunMeta& meta, const RunTimeSeries& series,
+                    const std::string& h5_path);
 
 }  // namespace analysis::convergence

@@ -15,6 +15,8 @@ namespace analysis::convergence {
 namespace {
 
 namespace fs = std::filesystem;
+using format::csv_num;
+using format::csv_quote;
 using format::num;
 
 std::string reference_text(const QuantityStudy& q) {
@@ -28,13 +30,6 @@ std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
   return s;
 }
 
-std::string csv_quote(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::string csv_num(const std::optional<double>& v) { return v ? fmt::format("{:.10g}", *v) : ""; }
 
 // Relative error where the reference is non-zero for this quantity, else the absolute error.
 bool plots_relative(const QuantityStudy& q) { return q.reference_value && *q.reference_value != 0; }
