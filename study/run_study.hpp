@@ -13,9 +13,9 @@
 namespace study {
 
 struct StudyOptions {
-  std::filesystem::path file;                  ///< the study file
-  std::optional<std::filesystem::path> out;    ///< overrides the file's `out`
-  std::filesystem::path binary;                ///< sphfrac executable for the runs
+  std::filesystem::path file;                ///< the study file
+  std::optional<std::filesystem::path> out;  ///< overrides the file's `out`
+  std::filesystem::path binary;              ///< sphfrac executable for the runs
   int jobs = 1;
   bool dry_run = false;  ///< list the cases, run nothing
   bool plots = true;
@@ -25,8 +25,8 @@ struct StudyOptions {
 
 struct StudyOutcome {
   CasePlan plan;
-  std::vector<CaseRun> runs;           ///< empty for a dry run
-  std::filesystem::path report;        ///< out/study.md
+  std::vector<CaseRun> runs;     ///< empty for a dry run
+  std::filesystem::path report;  ///< out/study.md
   int made = 0, reused = 0, stopped = 0, failed = 0;
 };
 

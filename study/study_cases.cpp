@@ -84,8 +84,9 @@ CasePlan expand_cases(const StudyFile& s) {
     if (point.empty()) point = "all";
     c.name = seed.empty() ? point : (point == "all" ? seed : point + "_" + seed);
     if (!names.insert(c.name).second)
-      throw StudyFileError(s.file.string(), "axes",
-                           "two cases would both be named \"" + c.name + "\": make the values or labels distinct");
+      throw StudyFileError(
+          s.file.string(), "axes",
+          "two cases would both be named \"" + c.name + "\": make the values or labels distinct");
     auto [it, fresh] = point_of.emplace(point, plan.points.size());
     if (fresh) plan.points.push_back({point, c.index, {}});
     c.point = it->second;

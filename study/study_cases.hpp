@@ -13,10 +13,10 @@
 namespace study {
 
 struct Case {
-  std::string name;                   ///< folder under out/cases, e.g. "rotation_deg-30_seed-2"
-  std::size_t point = 0;              ///< index into CasePlan::points
-  std::vector<std::size_t> index;     ///< value index per axis (StudyFile::axes order)
-  std::vector<std::string> overrides; ///< [set], then one key=value per axis
+  std::string name;                    ///< folder under out/cases, e.g. "rotation_deg-30_seed-2"
+  std::size_t point = 0;               ///< index into CasePlan::points
+  std::vector<std::size_t> index;      ///< value index per axis (StudyFile::axes order)
+  std::vector<std::string> overrides;  ///< [set], then one key=value per axis
 };
 
 /// The cases that differ only in the seed: the unit the statistics report on.

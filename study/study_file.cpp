@@ -1,13 +1,13 @@
 #include "study/study_file.hpp"
 
 #include <fmt/format.h>
+#include <toml++/toml.h>
 
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "sim/scene/scene_toml.hpp"
 
@@ -85,14 +85,16 @@ void read_range(const Ctx& c, const toml::table& t, const std::string& where, Ax
   if (t.contains("step")) {
     const double step = need_number(c, t, where, "step");
     integral = ints && t.get("step")->is_integer();
-    if (!(step != 0) || (to - from) / step < 0) c.fail(where + ".step", "must be non-zero and point from `from` to `to`");
+    if (!(step != 0) || (to - from) / step < 0)
+      c.fail(where + ".step", "must be non-zero and point from `from` to `to`");
     const double n = std::floor((to - from) / step + 1e-6);
     if (n > 10000) c.fail(where + ".step", "more than 10,000 values");
     for (long k = 0; k <= long(n); ++k) v.push_back(from + double(k) * step);
   } else {
     const auto* cn = t.get("count");
     const auto count = cn->value_exact<std::int64_t>();
-    if (!count || *count < 1 || *count > 10000) c.fail(where + ".count", "must be an integer from 1 to 10,000");
+    if (!count || *count < 1 || *count > 10000)
+      c.fail(where + ".count", "must be an integer from 1 to 10,000");
     for (std::int64_t k = 0; k < *count; ++k)
       v.push_back(*count == 1 ? from : from + (to - from) * double(k) / double(*count - 1));
     for (double x : v) integral = integral && x == std::round(x);
@@ -192,7 +194,9 @@ void check_axes(const Ctx& c, const std::vector<Axis>& axes) {
     if (!keys.insert(a.key).second) c.fail("axes", "key \"" + a.key + "\" is varied twice");
     if (a.seed && ++seeds > 1) c.fail("axes", "more than one seed axis");
     if (a.group.empty()) continue;
-    if (a.seed) c.fail("axes", "the seed axis \"" + a.key + "\" cannot be zipped: it is what the statistics average over");
+    if (a.seed)
+      c.fail("axes",
+             "the seed axis \"" + a.key + "\" cannot be zipped: it is what the statistics average over");
     auto [it, fresh] = group_first.emplace(a.group, &a);
     if (!fresh && it->second->values.size() != a.values.size())
       c.fail("axes", fmt::format("zipped axes \"{}\" ({} values) and \"{}\" ({} values) differ in length",
@@ -218,7 +222,8 @@ StudyFile parse_study_file(const std::string& text, const fs::path& file) {
     root = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     const auto& at = e.source().begin;
-    c.fail(fmt::format("line {}, column {}", at.line, at.column), "TOML syntax error: " + std::string(e.description()));
+    c.fail(fmt::format("line {}, column {}", at.line, at.column),
+           "TOML syntax error: " + std::string(e.description()));
   }
   only_keys(c, root, "", {"base", "out", "axes", "zip", "set", "analysis"});
   StudyFile s;
@@ -226,10 +231,10 @@ StudyFile parse_study_file(const std::string& text, const fs::path& file) {
   const fs::path dir = file.parent_path();
   const auto base = root["base"].value<std::string>();
   if (!base || base->empty()) c.fail("base", "missing: the base scene file (relative to the study file)");
-  s.base = fs::path(*base).is_absolute() ? fs::path(*base) : dir / *base;
+  s.base = (fs::path(*base).is_absolute() ? fs::path(*base) : dir / *base).lexically_normal();
   if (root.contains("out") && !root["out"].is_string()) c.fail("out", "must be a string (a folder)");
   const std::string out = root["out"].value_or(file.stem().string());
-  s.out = fs::path(out).is_absolute() ? fs::path(out) : dir / out;
+  s.out = (fs::path(out).is_absolute() ? fs::path(out) : dir / out).lexically_normal();
 
   const auto* axes = root.get("axes");
   if (!axes || !axes->is_array_of_tables() || axes->as_array()->empty())

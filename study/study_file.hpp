@@ -23,21 +23,21 @@ struct StudyFileError : std::runtime_error {
 };
 
 struct Axis {
-  std::string key;    ///< scene key as --set spells it, e.g. "bodies.0.rotation_deg"
-  std::string label;  ///< for names and reports; default: the key's last part
-  std::vector<std::string> values;              ///< each as TOML text, ready for key=value
-  std::vector<std::optional<double>> numbers;   ///< the value as a number (plots), none otherwise
-  std::string group;  ///< zip group; "" = crossed with everything
-  bool seed = false;  ///< the replicate axis the statistics average over
+  std::string key;                             ///< scene key as --set spells it, e.g. "bodies.0.rotation_deg"
+  std::string label;                           ///< for names and reports; default: the key's last part
+  std::vector<std::string> values;             ///< each as TOML text, ready for key=value
+  std::vector<std::optional<double>> numbers;  ///< the value as a number (plots), none otherwise
+  std::string group;                           ///< zip group; "" = crossed with everything
+  bool seed = false;                           ///< the replicate axis the statistics average over
   /// A resolution axis (spacing or target_count): the report studies convergence along it.
   bool resolution() const { return key == "spacing" || key == "target_count"; }
 };
 
 struct StudyFile {
-  std::filesystem::path file;  ///< the study file as given
-  std::filesystem::path base;  ///< base scene, resolved against the study file's folder
-  std::filesystem::path out;   ///< output folder (default: <study stem> next to the study file)
-  std::vector<Axis> axes;      ///< in file order
+  std::filesystem::path file;          ///< the study file as given
+  std::filesystem::path base;          ///< base scene, resolved against the study file's folder
+  std::filesystem::path out;           ///< output folder (default: <study stem> next to the study file)
+  std::vector<Axis> axes;              ///< in file order
   std::vector<std::string> overrides;  ///< [set], as key=value, applied to every case first
   analysis::AnalysisOptions analysis;
   /// The seed axis, if any.

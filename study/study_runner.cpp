@@ -102,10 +102,14 @@ std::string duration(double s) {
 
 const char* to_string(CaseStatus s) {
   switch (s) {
-    case CaseStatus::kMade: return "made";
-    case CaseStatus::kReused: return "reused";
-    case CaseStatus::kStopped: return "stopped";
-    case CaseStatus::kFailed: return "failed";
+    case CaseStatus::kMade:
+      return "made";
+    case CaseStatus::kReused:
+      return "reused";
+    case CaseStatus::kStopped:
+      return "stopped";
+    case CaseStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -130,8 +134,8 @@ std::optional<CaseRun> finished_run(const fs::path& h5, const sim::Scene& scene)
   }
 }
 
-std::vector<CaseRun> run_cases(const StudyFile& s, const CasePlan& plan, const std::vector<sim::Scene>& scenes,
-                               const RunnerOptions& o) {
+std::vector<CaseRun> run_cases(const StudyFile& s, const CasePlan& plan,
+                               const std::vector<sim::Scene>& scenes, const RunnerOptions& o) {
   const std::size_t total = plan.cases.size();
   std::vector<CaseRun> runs(total);
   std::vector<std::size_t> todo;
@@ -146,18 +150,19 @@ std::vector<CaseRun> run_cases(const StudyFile& s, const CasePlan& plan, const s
   auto say = [&](const std::string& line) {
     if (o.log) o.log(line);
   };
-  if (done + failed > 0) say(fmt::format("{} of {} cases reused from earlier runs ({} of them stopped)",
-                                         done + failed, total, failed));
+  if (done + failed > 0)
+    say(fmt::format("{} of {} cases reused from earlier runs ({} of them stopped)", done + failed, total,
+                    failed));
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
   double made_seconds = 0;
   int made = 0;
   const int jobs = std::max(1, o.jobs);
   auto progress = [&](const std::string& what) {
     const std::size_t left = total - done - failed;
-    const std::string eta = made > 0 ? "ETA " + duration(made_seconds / made * double(left) / jobs)
-                                     : "ETA after the first case";
-    say(fmt::format("{} done, {} running, {} failed, {} total; {}{}", done, running.size(), failed, total, eta,
-                    what.empty() ? "" : " | " + what));
+    const std::string eta =
+        made > 0 ? "ETA " + duration(made_seconds / made * double(left) / jobs) : "ETA after the first case";
+    say(fmt::format("{} done, {} running, {} failed, {} total; {}{}", done, running.size(), failed, total,
+                    eta, what.empty() ? "" : " | " + what));
   };
   std::size_t next = 0;
   while (next < todo.size() || !running.empty()) {

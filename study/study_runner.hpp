@@ -26,8 +26,8 @@ struct CaseRun {
 };
 
 struct RunnerOptions {
-  std::filesystem::path binary;  ///< the sphfrac executable to start
-  int jobs = 1;                  ///< processes at once; above 1 each run gets --threads 1
+  std::filesystem::path binary;                 ///< the sphfrac executable to start
+  int jobs = 1;                                 ///< processes at once; above 1 each run gets --threads 1
   std::function<void(const std::string&)> log;  ///< one line per event, may be empty
 };
 

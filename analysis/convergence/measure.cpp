@@ -88,7 +88,8 @@ std::vector<QuantitySpec> with_exact(std::vector<QuantitySpec> specs,
 
 RunRecord measure_run(const std::string& h5_path, const AnalysisOptions& options) {
   const LoadedSnapshot loaded = load_snapshot(h5_path, {}, std::nullopt, options.impact_direction);
-  return record_of(analyze_loaded(loaded, options), read_run_meta(h5_path), read_timeseries(h5_path), h5_path);
+  return record_of(analyze_loaded(loaded, options), read_run_meta(h5_path), read_timeseries(h5_path),
+                   h5_path);
 }
 
 RunRecord record_of(const AnalysisResult& r, const RunMeta& meta, const RunTimeSeries& series,

@@ -28,7 +28,8 @@ void plot_error_bars(const std::filesystem::path& png, const std::vector<ErrorBa
   if (style.y_range) std::tie(y0, y1) = *style.y_range;
   std::vector<LegendEntry> legend;
   for (std::size_t k = 0; k < series.size(); ++k)
-    if (!series[k].label.empty()) legend.push_back({series[k].label, series_colour(int(k)), false, false, true});
+    if (!series[k].label.empty())
+      legend.push_back({series[k].label, series_colour(int(k)), false, false, true});
   const bool below = !legend.empty() && legend.size() > 1;
   auto pls = open_png(png, style.width, style.height);
   draw_axes(*pls, x0, x1, y0, y1, style, below ? legend.size() : 0);

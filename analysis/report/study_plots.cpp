@@ -22,7 +22,8 @@ bool numeric(const StudyAxisInfo& a) {
 std::string others(const StudyInputs& in, std::size_t p, std::size_t skip) {
   std::string s;
   for (std::size_t a = 0; a < in.axes.size(); ++a)
-    if (a != skip && !in.axes[a].seed && (in.axes[a].group.empty() || in.axes[a].group != in.axes[skip].group))
+    if (a != skip && !in.axes[a].seed &&
+        (in.axes[a].group.empty() || in.axes[a].group != in.axes[skip].group))
       s += (s.empty() ? "" : ", ") + in.axes[a].label + " = " + in.axes[a].values[in.points[p].index[a]];
   return s;
 }
@@ -51,8 +52,7 @@ std::vector<fs::path> against_axis(const fs::path& dir, const StudyInputs& in, c
     std::vector<plot::ErrorBarSeries> series;
     for (const auto& l : order) series.push_back(lines[l]);
     const fs::path png = dir / (q.key + "_vs_" + ax.label + ".png");
-    plot::plot_error_bars(png, series,
-                          {q.label + " (mean over seeds, 95 % interval)", ax.label, q.label});
+    plot::plot_error_bars(png, series, {q.label + " (mean over seeds, 95 % interval)", ax.label, q.label});
     files.push_back(png);
   }
   return files;
@@ -65,7 +65,8 @@ plot::Series pooled(const StudyInputs& in, std::size_t p, bool by_speed, const s
   for (std::size_t c : in.points[p].cases) {
     if (!in.cases[c].measure) continue;
     ++runs;
-    for (const auto& f : in.cases[c].measure->fragments) pts.push_back({by_speed ? f.speed : f.size, f.mass_fraction});
+    for (const auto& f : in.cases[c].measure->fragments)
+      pts.push_back({by_speed ? f.speed : f.size, f.mass_fraction});
   }
   std::sort(pts.begin(), pts.end());
   plot::Series s;
@@ -81,7 +82,8 @@ plot::Series pooled(const StudyInputs& in, std::size_t p, bool by_speed, const s
 
 }  // namespace
 
-std::vector<fs::path> write_study_plots(const fs::path& dir, const StudyInputs& in, const StudyStatistics& st) {
+std::vector<fs::path> write_study_plots(const fs::path& dir, const StudyInputs& in,
+                                        const StudyStatistics& st) {
   fs::create_directories(dir);
   std::vector<fs::path> files;
   for (std::size_t a = 0; a < in.axes.size(); ++a)

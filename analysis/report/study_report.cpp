@@ -31,7 +31,10 @@ struct Counts {
 Counts counts(const StudyInputs& in) {
   Counts c;
   for (const auto& k : in.cases)
-    ++(k.status == "made" ? c.made : k.status == "reused" ? c.reused : k.status == "stopped" ? c.stopped : c.failed);
+    ++(k.status == "made"      ? c.made
+       : k.status == "reused"  ? c.reused
+       : k.status == "stopped" ? c.stopped
+                               : c.failed);
   return c;
 }
 
@@ -53,9 +56,10 @@ void write_inputs(std::ostream& o, const StudyInputs& in) {
     for (const auto& v : a.values) o << " " << v;
     o << ";";
   }
-  o << fmt::format("\n- cases: {} in total, {} complete ({} run now, {} reused from earlier runs of the same "
-                   "scene and build), {} stopped by the solver, {} failed; stopped and failed cases are left out\n",
-                   in.cases.size(), c.made + c.reused, c.made, c.reused, c.stopped, c.failed);
+  o << fmt::format(
+      "\n- cases: {} in total, {} complete ({} run now, {} reused from earlier runs of the same "
+      "scene and build), {} stopped by the solver, {} failed; stopped and failed cases are left out\n",
+      in.cases.size(), c.made + c.reused, c.made, c.reused, c.stopped, c.failed);
   o << "\nIntervals are 95 % intervals of the mean over seeds (Student t with n - 1 degrees of freedom): "
        "they measure the scatter the flaw seed causes at this resolution, not the discretisation error.\n";
 }
@@ -103,7 +107,9 @@ void write_comparisons(std::ostream& o, const StudyInputs& in, const StudyStatis
       std::string resolved;
       if (any_resolution) {
         const auto r = c.resolved.find(s.key);
-        resolved = r == c.resolved.end() ? " unknown |" : r->second ? " yes |" : " no: within the resolution error |";
+        resolved = r == c.resolved.end() ? " unknown |"
+                   : r->second           ? " yes |"
+                                         : " no: within the resolution error |";
       }
       o << fmt::format("| {} | {} | {} |{}\n", s.label, difference_text(d), verdict, resolved);
     }
@@ -138,17 +144,22 @@ void write_resolution(std::ostream& o, const StudyStatistics& st) {
                        q.finest_error ? num(q.finest_error) + " (" + q.finest_error_source + ")" : "n/a",
                        format::percent(rel), num(last.spread),
                        q.error_vs_spacing ? fmt::format("{:.2f}", q.error_vs_spacing->slope) : "n/a",
-                       !rel ? "unknown" : *rel < 0.05 ? "yes" : "no", q.verdict);
+                       !rel          ? "unknown"
+                       : *rel < 0.05 ? "yes"
+                                     : "no",
+                       q.verdict);
     }
   }
 }
 
 void write_cases(std::ostream& o, const StudyInputs& in) {
-  o << "\n## Cases\n\n| case | status | particles | spacing (mm) | wall time (s) | note |\n|---|---|---|---|---|---|\n";
+  o << "\n## Cases\n\n| case | status | particles | spacing (mm) | wall time (s) | note "
+       "|\n|---|---|---|---|---|---|\n";
   for (const auto& c : in.cases)
     o << fmt::format("| {} | {} | {} | {} | {} | {} |\n", c.name, c.status,
                      c.measure ? std::to_string(c.measure->record.particles) : "",
-                     c.measure ? num(c.measure->record.spacing * 1e3) : "", num(c.wall_seconds, 3), c.message);
+                     c.measure ? num(c.measure->record.spacing * 1e3) : "", num(c.wall_seconds, 3),
+                     c.message);
 }
 
 }  // namespace
@@ -174,13 +185,15 @@ void write_study_csv(std::ostream& o, const StudyInputs& in) {
   o << "\n";
   for (const auto& c : in.cases) {
     const auto* m = c.measure ? &*c.measure : nullptr;
-    o << fmt::format("{},{},{},{:.6g},{},{},{}", csv_quote(c.name), csv_quote(in.points[c.point].name), c.status,
-                     c.wall_seconds, m ? std::to_string(m->record.particles) : "",
-                     m ? fmt::format("{:.10g}", m->record.spacing) : "", m ? std::to_string(m->record.seed) : "");
+    o << fmt::format("{},{},{},{:.6g},{},{},{}", csv_quote(c.name), csv_quote(in.points[c.point].name),
+                     c.status, c.wall_seconds, m ? std::to_string(m->record.particles) : "",
+                     m ? fmt::format("{:.10g}", m->record.spacing) : "",
+                     m ? std::to_string(m->record.seed) : "");
     for (std::size_t a = 0; a < in.axes.size(); ++a) {
       // The case's own value: its point's, or for the seed axis, the seed it ran with.
-      o << "," << (in.axes[a].seed ? (m ? std::to_string(m->record.seed) : "")
-                                   : csv_quote(in.axes[a].values[in.points[c.point].index[a]]));
+      o << ","
+        << (in.axes[a].seed ? (m ? std::to_string(m->record.seed) : "")
+                            : csv_quote(in.axes[a].values[in.points[c.point].index[a]]));
     }
     for (const auto& s : study_quantities()) {
       std::optional<double> v;
@@ -195,12 +208,19 @@ void write_study_csv(std::ostream& o, const StudyInputs& in) {
 void write_study_json(std::ostream& o, const StudyInputs& in, const StudyStatistics& st) {
   using J = nlohmann::ordered_json;
   auto opt = [](const std::optional<double>& v) { return v ? J(*v) : J(nullptr); };
-  J j{{"study_file", in.study_file}, {"base_scene", in.base_scene}, {"version", in.version},
-      {"command", in.command},       {"overrides", in.overrides}};
+  J j{{"study_file", in.study_file},
+      {"base_scene", in.base_scene},
+      {"version", in.version},
+      {"command", in.command},
+      {"overrides", in.overrides}};
   J axes = J::array();
   for (const auto& a : in.axes)
-    axes.push_back({{"key", a.key}, {"label", a.label}, {"values", a.values}, {"group", a.group},
-                    {"seed", a.seed}, {"resolution", a.resolution}});
+    axes.push_back({{"key", a.key},
+                    {"label", a.label},
+                    {"values", a.values},
+                    {"group", a.group},
+                    {"seed", a.seed},
+                    {"resolution", a.resolution}});
   j["axes"] = axes;
   J points = J::array();
   for (std::size_t p = 0; p < in.points.size(); ++p) {
@@ -209,18 +229,23 @@ void write_study_json(std::ostream& o, const StudyInputs& in, const StudyStatist
       q[key] = {{"mean", m.mean}, {"n", m.n}, {"sd", opt(m.sd)}, {"half_width_95", opt(m.half_width)}};
     J cases = J::array();
     for (std::size_t c : in.points[p].cases) cases.push_back(in.cases[c].name);
-    points.push_back({{"name", in.points[p].name}, {"title", point_title(in, p)}, {"cases", cases}, {"quantities", q}});
+    points.push_back(
+        {{"name", in.points[p].name}, {"title", point_title(in, p)}, {"cases", cases}, {"quantities", q}});
   }
   j["points"] = points;
   J cmp = J::array();
   for (const auto& c : st.comparisons) {
     J d = J::object();
     for (const auto& [key, v] : c.differences) {
-      d[key] = {{"difference", v.value}, {"half_width_95", opt(v.half_width)}, {"dof", opt(v.dof)},
+      d[key] = {{"difference", v.value},
+                {"half_width_95", opt(v.half_width)},
+                {"dof", opt(v.dof)},
                 {"exceeds_scatter", v.exceeds_scatter()}};
       if (auto r = c.resolved.find(key); r != c.resolved.end()) d[key]["resolved"] = r->second;
     }
-    cmp.push_back({{"from", in.points[c.from].name}, {"to", in.points[c.to].name}, {"axis", in.axes[c.axis].key},
+    cmp.push_back({{"from", in.points[c.from].name},
+                   {"to", in.points[c.to].name},
+                   {"axis", in.axes[c.axis].key},
                    {"differences", d}});
   }
   j["comparisons"] = cmp;
@@ -228,7 +253,8 @@ void write_study_json(std::ostream& o, const StudyInputs& in, const StudyStatist
   for (const auto& f : st.resolution) {
     J q = J::object();
     for (const auto& s : f.study.quantities)
-      q[s.spec.key] = {{"finest_error", opt(s.finest_error)}, {"source", s.finest_error_source},
+      q[s.spec.key] = {{"finest_error", opt(s.finest_error)},
+                       {"source", s.finest_error_source},
                        {"order", s.error_vs_spacing ? J(s.error_vs_spacing->slope) : J(nullptr)},
                        {"verdict", s.verdict}};
     res.push_back({{"family", f.name}, {"quantities", q}});
@@ -239,8 +265,12 @@ void write_study_json(std::ostream& o, const StudyInputs& in, const StudyStatist
     J s = J::object();
     if (c.measure)
       for (const auto& [key, v] : c.measure->record.scalars) s[key] = v;
-    cases.push_back({{"name", c.name}, {"point", in.points[c.point].name}, {"status", c.status},
-                     {"message", c.message}, {"wall_seconds", c.wall_seconds}, {"quantities", s}});
+    cases.push_back({{"name", c.name},
+                     {"point", in.points[c.point].name},
+                     {"status", c.status},
+                     {"message", c.message},
+                     {"wall_seconds", c.wall_seconds},
+                     {"quantities", s}});
   }
   j["cases"] = cases;
   o << j.dump(2) << "\n";

@@ -57,7 +57,7 @@ struct PointComparison {
 
 /// A convergence study of the points that differ only in resolution (and seed).
 struct ResolutionFamily {
-  std::string name;            ///< the other axes' values, "all" without any
+  std::string name;  ///< the other axes' values, "all" without any
   std::vector<std::size_t> points;
   convergence::Study study;
 };

@@ -52,11 +52,14 @@ TEST_F(CliStudy, RunsWritesTheReportAndReusesEveryCase) {
   ASSERT_EQ(dry.code, 0) << dry.output;
   EXPECT_NE(dry.output.find("v-0.0_-80.0_seed-1: "), std::string::npos) << dry.output;
   EXPECT_NE(dry.output.find("4 cases, 2 points"), std::string::npos) << dry.output;
-  EXPECT_FALSE(fs::exists(dir_ / "out" / "cases"));
+  // Validating a case's scene creates its output folder (as `sphfrac run` checks it is writable),
+  // but a dry run runs nothing.
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "cases" / "v-0.0_-80.0_seed-1" / "run.h5"));
 
   const auto first = sphfrac({"study", file, "--jobs", "2", "--no-plots"});
   ASSERT_EQ(first.code, 0) << first.output;
-  EXPECT_NE(first.output.find("4 cases: 4 run, 0 reused, 0 stopped, 0 failed"), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find("4 cases: 4 run, 0 reused, 0 stopped, 0 failed"), std::string::npos)
+      << first.output;
   EXPECT_NE(first.output.find("4 done, 0 running, 0 failed, 4 total"), std::string::npos) << first.output;
   const fs::path out = dir_ / "out";
   for (const char* f : {"study.md", "study.csv", "study.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -80,18 +83,20 @@ TEST_F(CliStudy, RunsWritesTheReportAndReusesEveryCase) {
 }
 
 TEST_F(CliStudy, BadStudyFileNamesFileAndKeyBeforeAnyRun) {
-  const std::string file = write("bad.toml", "base = \"nowhere.toml\"\n[[axes]]\nkey = \"seed\"\nvalues = [1, 1]\n");
+  const std::string file =
+      write("bad.toml", "base = \"nowhere.toml\"\n[[axes]]\nkey = \"seed\"\nvalues = [1, 1]\n");
   const auto r = sphfrac({"study", file});
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(file + ": axes[0].values: a value is given twice"), std::string::npos) << r.output;
 
-  const std::string bad_scene = write("scene.toml", std::string("base = \"") + SPHFRAC_SOURCE_DIR +
-                                                        "/cases/paper/disc.toml\"\n[[axes]]\nkey = \"bodies.0.radius\"\n"
-                                                        "values = [0.05, -1.0]\n");
+  const std::string bad_scene =
+      write("scene.toml", std::string("base = \"") + SPHFRAC_SOURCE_DIR +
+                              "/cases/paper/disc.toml\"\n[[axes]]\nkey = \"bodies.0.radius\"\n"
+                              "values = [0.05, -1.0]\n");
   const auto s = sphfrac({"study", bad_scene});
   EXPECT_EQ(s.code, 2) << s.output;
   EXPECT_NE(s.output.find("study case radius--1.0"), std::string::npos) << s.output;
-  EXPECT_FALSE(fs::exists(dir_ / "scene" / "cases" / "radius-0.05"));
+  EXPECT_FALSE(fs::exists(dir_ / "scene" / "cases" / "radius-0.05" / "run.h5"));  // nothing ran
 }
 
 }  // namespace

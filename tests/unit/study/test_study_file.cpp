@@ -1,6 +1,7 @@
 // The study file (docs/study.md): axes as lists or ranges, crossed or zipped, the seed axis, [set]
 // and [analysis]; errors that name the file, the key and the reason; stable case names.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "study/study_cases.hpp"
 #include "study/study_file.hpp"
@@ -44,7 +45,7 @@ time.end = 1e-4
 [analysis]
 min_particles = 3
 )");
-  EXPECT_EQ(s.base, std::filesystem::path("/studies/../paper/square.toml"));
+  EXPECT_EQ(s.base, std::filesystem::path("/paper/square.toml"));
   EXPECT_EQ(s.out, std::filesystem::path("/studies/tilt"));
   ASSERT_EQ(s.axes.size(), 2u);
   EXPECT_EQ(s.axes[0].values, (std::vector<std::string>{"45.0", "22.5", "0.0"}));
@@ -52,7 +53,8 @@ min_particles = 3
   EXPECT_FALSE(s.axes[0].seed);
   EXPECT_TRUE(s.axes[1].seed);
   EXPECT_EQ(s.axes[1].label, "seed");
-  EXPECT_EQ(s.overrides, (std::vector<std::string>{"materials.sandstone.flaws.mode=\"weibull\"", "time.end=0.0001"}));
+  EXPECT_EQ(s.overrides,
+            (std::vector<std::string>{"materials.sandstone.flaws.mode=\"weibull\"", "time.end=0.0001"}));
   EXPECT_EQ(s.analysis.min_fragment_particles, 3u);
 
   const auto plan = study::expand_cases(s);
@@ -109,13 +111,15 @@ values = [[0.0, -50.0], [0.0, -100.0]]
   const auto plan = study::expand_cases(parse(zipped_by_table));
   ASSERT_EQ(plan.cases.size(), 6u);  // 3 zipped x 2 crossed
   EXPECT_EQ(plan.cases[0].name, "inner-0.01_velocity-0.0_-50.0");
-  EXPECT_EQ(plan.cases[2].overrides, (std::vector<std::string>{"bodies.0.inner_radius=0.02", "bodies.0.radius=0.045",
-                                                              "bodies.0.velocity=[0.0, -50.0]"}));
+  EXPECT_EQ(plan.cases[2].overrides,
+            (std::vector<std::string>{"bodies.0.inner_radius=0.02", "bodies.0.radius=0.045",
+                                      "bodies.0.velocity=[0.0, -50.0]"}));
   EXPECT_EQ(plan.points.size(), 6u);  // no seed axis: every case is its own point
 
   // The same with per-axis groups, and names that do not depend on the other values listed.
   auto grouped = zipped_by_table;
-  grouped.replace(grouped.find("zip = "), grouped.find("\n", grouped.find("zip = ")) - grouped.find("zip = "), "");
+  grouped.replace(grouped.find("zip = "), grouped.find("\n", grouped.find("zip = ")) - grouped.find("zip = "),
+                  "");
   grouped.replace(grouped.find("label = \"inner\""), 15, "label = \"inner\"\ngroup = \"g\"");
   grouped.replace(grouped.find("key = \"bodies.0.radius\""), 23, "key = \"bodies.0.radius\"\ngroup = \"g\"");
   const auto again = study::expand_cases(parse(grouped));
@@ -132,31 +136,40 @@ TEST(StudyFile, ErrorsNameTheKeyAndTheReason) {
   EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\n").first, "axes[0]");
   EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\nvalues = [1]\nfrom = 1\n").first, "axes[0]");
   EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\nfrom = 1\nto = 2\n").first, "axes[0]");
-  EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\nfrom = 1\nto = 2\nstep = -1\n").first, "axes[0].step");
+  EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\nfrom = 1\nto = 2\nstep = -1\n").first,
+            "axes[0].step");
   EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\nvalues = [1, 1]\n").first, "axes[0].values");
   EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"seed\"\nvalues = [1.5]\n").first, "axes[0].values");
-  EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\nvalues = [1]\nrole = \"x\"\n").first, "axes[0].role");
-  const auto two = "base = \"b\"\nzip = [[\"a\", \"b\"]]\n[[axes]]\nkey = \"a\"\nvalues = [1, 2]\n[[axes]]\nkey = \"b\"\nvalues = [1]\n";
+  EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\nvalues = [1]\nrole = \"x\"\n").first,
+            "axes[0].role");
+  const auto two =
+      "base = \"b\"\nzip = [[\"a\", \"b\"]]\n[[axes]]\nkey = \"a\"\nvalues = [1, 2]\n[[axes]]\nkey = "
+      "\"b\"\nvalues = [1]\n";
   const auto e = error_of(two);
   EXPECT_EQ(e.first, "axes");
   EXPECT_NE(e.second.find("differ in length"), std::string::npos) << e.second;
-  EXPECT_EQ(error_of("base = \"b\"\nzip = [[\"a\", \"c\"]]\n" + axis + "[[axes]]\nkey = \"a\"\nvalues = [1]\n").first,
-            "zip[0]");
+  EXPECT_EQ(
+      error_of("base = \"b\"\nzip = [[\"a\", \"c\"]]\n" + axis + "[[axes]]\nkey = \"a\"\nvalues = [1]\n")
+          .first,
+      "zip[0]");
   EXPECT_EQ(error_of("base = \"b\"\n" + axis + axis).first, "axes");
-  EXPECT_EQ(error_of("base = \"b\"\n" + axis + "[analysis]\ndamage_threshold = 2\n").first, "analysis.damage_threshold");
+  EXPECT_EQ(error_of("base = \"b\"\n" + axis + "[analysis]\ndamage_threshold = 2\n").first,
+            "analysis.damage_threshold");
   EXPECT_EQ(error_of("base = = 1").first.substr(0, 4), "line");
 }
 
 TEST(StudyFile, CaseNamesStayWhenAValueIsAdded) {
   auto names = [](const std::string& values) {
     std::vector<std::string> n;
-    for (const auto& c : study::expand_cases(parse("base = \"b\"\n[[axes]]\nkey = \"bodies.0.rotation_deg\"\nvalues = " +
-                                                   values + "\n[[axes]]\nkey = \"seed\"\nvalues = [3]\n"))
-                             .cases)
+    for (const auto& c :
+         study::expand_cases(parse("base = \"b\"\n[[axes]]\nkey = \"bodies.0.rotation_deg\"\nvalues = " +
+                                   values + "\n[[axes]]\nkey = \"seed\"\nvalues = [3]\n"))
+             .cases)
       n.push_back(c.name);
     return n;
   };
-  EXPECT_EQ(names("[0.0, 10.0]"), (std::vector<std::string>{"rotation_deg-0.0_seed-3", "rotation_deg-10.0_seed-3"}));
+  EXPECT_EQ(names("[0.0, 10.0]"),
+            (std::vector<std::string>{"rotation_deg-0.0_seed-3", "rotation_deg-10.0_seed-3"}));
   const auto more = names("[0.0, 5.0, 10.0]");
   EXPECT_EQ(more[0], "rotation_deg-0.0_seed-3");
   EXPECT_EQ(more[2], "rotation_deg-10.0_seed-3");
@@ -174,12 +187,14 @@ TEST(StudyFile, ExampleStudiesParseAndTheirScenesLoad) {
   const std::filesystem::path dir = std::filesystem::path(SPHFRAC_SOURCE_DIR) / "cases/studies";
   for (const char* name : {"square_tilt", "rectangles", "annuli", "disc_resolution", "polygons"}) {
     SCOPED_TRACE(name);
-    const auto s = study::read_study_file(dir / (std::string(name) + ".toml"));
+    auto s = study::read_study_file(dir / (std::string(name) + ".toml"));
+    s.out = std::filesystem::temp_directory_path() / ("sphfrac_study_examples_" + std::to_string(::getpid()));
     const auto plan = study::expand_cases(s);
     ASSERT_NE(s.seed_axis(), nullptr);
     EXPECT_EQ(s.seed_axis()->values.size(), 5u);
     EXPECT_EQ(plan.cases.size(), plan.points.size() * 5);
-    if (std::string(name) != "polygons") EXPECT_EQ(study::load_case_scenes(s, plan).size(), plan.cases.size());
+    if (std::string(name) != "polygons")
+      EXPECT_EQ(study::load_case_scenes(s, plan).size(), plan.cases.size());
   }
 }
 
