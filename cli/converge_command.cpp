@@ -9,6 +9,7 @@
 
 #include "analysis/io/input_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/run_errors.hpp"
 #include "sim/io/output_error.hpp"
 #include "sim/scene/scene.hpp"
 #include "study/converge.hpp"
@@ -74,24 +75,8 @@ ExitCode run(ConvergeArgs& a) {
         "sphfrac converge: {} resolutions, {} runs made, {} reused, {} stopped; wrote {}\n",
         r.study.levels.size(), r.runs_made, r.runs_reused, r.runs_failed, r.report.string());
     return r.runs_failed > 0 ? 1 : 0;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "sphfrac converge: bad option: " << e.what() << "\n";
-    return 2;
-  } catch (const sim::SceneError& e) {
-    std::cerr << "sphfrac converge: bad scene: " << e.what() << "\n";
-    return 2;
-  } catch (const analysis::InputError& e) {
-    std::cerr << "sphfrac converge: cannot analyse a run: " << e.what() << "\n";
-    return 1;
-  } catch (const sim::io::OutputError& e) {
-    std::cerr << "sphfrac converge: output error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "sphfrac converge: output " << e.path1().string() << ": " << e.code().message() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "sphfrac converge: error: " << e.what() << "\n";
-    return 1;
+  } catch (...) {
+    return run_error_exit("sphfrac converge");
   }
 }
 

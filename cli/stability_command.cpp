@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/run_errors.hpp"
 #include "sim/io/output_error.hpp"
 #include "sim/scene/scene.hpp"
 #include "study/stability.hpp"
@@ -38,21 +39,8 @@ ExitCode run(study::StabilityOptions& o, bool quiet) {
     std::cout << fmt::format("sphfrac stability: {} scenes, {} unexpected outcomes; wrote {} and {}\n",
                              r.rows.size(), r.unexpected, r.md.string(), r.csv.string());
     return r.unexpected > 0 ? 1 : 0;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "sphfrac stability: bad input: " << e.what() << "\n";
-    return 2;
-  } catch (const sim::SceneError& e) {
-    std::cerr << "sphfrac stability: bad scene: " << e.what() << "\n";
-    return 2;
-  } catch (const sim::io::OutputError& e) {
-    std::cerr << "sphfrac stability: output error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "sphfrac stability: output " << e.path1().string() << ": " << e.code().message() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "sphfrac stability: error: " << e.what() << "\n";
-    return 1;
+  } catch (...) {
+    return run_error_exit("sphfrac stability", "bad input");
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "analysis/io/input_error.hpp"
 #include "cli/commands.hpp"
+#include "cli/run_errors.hpp"
 #include "sim/io/output_error.hpp"
 #include "sim/scene/scene.hpp"
 #include "study/run_study.hpp"
@@ -61,18 +62,8 @@ ExitCode run(StudyArgs& a) {
   } catch (const study::StudyFileError& e) {
     std::cerr << "sphfrac study: bad study file: " << e.what() << "\n";
     return 2;
-  } catch (const sim::SceneError& e) {
-    std::cerr << "sphfrac study: bad scene: " << e.what() << "\n";
-    return 2;
-  } catch (const sim::io::OutputError& e) {
-    std::cerr << "sphfrac study: output error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "sphfrac study: output " << e.path1().string() << ": " << e.code().message() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "sphfrac study: error: " << e.what() << "\n";
-    return 1;
+  } catch (...) {
+    return run_error_exit("sphfrac study");
   }
 }
 

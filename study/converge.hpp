@@ -16,9 +16,9 @@ namespace study {
 
 struct ConvergeOptions {
   std::string scene;
-  std::vector<double> spacings;      ///< either spacings (m) ...
-  std::vector<long> counts;          ///< ... or particle counts in the first body (target_count)
-  std::vector<std::uint64_t> seeds;  ///< empty: the scene's own seed
+  std::vector<double> spacings;               ///< either spacings (m) ...
+  std::vector<long> counts;                   ///< ... or particle counts in the first body (target_count)
+  std::vector<std::uint64_t> seeds;           ///< empty: the scene's own seed
   std::filesystem::path out = "convergence";  ///< the study; runs go to out/runs
   std::vector<std::string> overrides;         ///< --set key=value, applied to every run
   std::map<std::string, double> exact;        ///< exact answers by quantity key

@@ -79,7 +79,9 @@ CasePlan expand_cases(const StudyFile& s) {
         c.index[ax] = k[u];
         c.overrides.push_back(s.axes[ax].key + "=" + s.axes[ax].values[k[u]]);
       }
-      (units[u].seed ? seed : point) += (units[u].seed || point.empty() ? "" : "_") + part(s, units[u], k[u]);
+      std::string& name = units[u].seed ? seed : point;
+      if (!name.empty()) name += '_';
+      name += part(s, units[u], k[u]);
     }
     if (point.empty()) point = "all";
     c.name = seed.empty() ? point : (point == "all" ? seed : point + "_" + seed);

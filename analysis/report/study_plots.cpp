@@ -88,11 +88,7 @@ std::vector<fs::path> write_study_plots(const fs::path& dir, const StudyInputs& 
   std::vector<fs::path> files;
   for (std::size_t a = 0; a < in.axes.size(); ++a)
     if (numeric(in.axes[a])) {
-      // Zipped axes move together: plot against the first of a group only.
-      bool first = true;
-      for (std::size_t b = 0; b < a; ++b)
-        first = first && (in.axes[a].group.empty() || in.axes[b].group != in.axes[a].group);
-      if (!first) continue;
+      if (!names_points(in, a)) continue;  // zipped axes move together: the first of a group only
       for (auto& f : against_axis(dir, in, st, a)) files.push_back(std::move(f));
     }
   std::vector<plot::Series> sizes, speeds;
@@ -103,16 +99,16 @@ std::vector<fs::path> write_study_plots(const fs::path& dir, const StudyInputs& 
     if (v.x.size() > 1) speeds.push_back(std::move(v));
   }
   if (!sizes.empty()) {
-    plot::AxesStyle st{"cumulative mass of counted fragments (mean over seeds)", "equivalent diameter (m)",
-                       "mass fraction of the rock, size <= d"};
+    plot::AxesStyle st{"counted fragments by size (mass fraction of the rock, mean over seeds)",
+                       "equivalent diameter (m)", "mass fraction, size <= d"};
     st.log_x = true;
     plot::plot_lines(dir / "cumulative_mass.png", sizes, st);
     files.push_back(dir / "cumulative_mass.png");
   }
   if (!speeds.empty()) {
     plot::plot_lines(dir / "fragment_speeds.png", speeds,
-                     {"counted fragments by speed (mean over seeds)", "fragment speed (m/s)",
-                      "mass fraction of the rock, speed <= v"});
+                     {"counted fragments by speed (mass fraction of the rock, mean over seeds)",
+                      "fragment speed (m/s)", "mass fraction, speed <= v"});
     files.push_back(dir / "fragment_speeds.png");
   }
   return files;

@@ -29,7 +29,7 @@ std::optional<std::size_t> neighbour_axis(const StudyInputs& in, const StudyPoin
 std::string family_name(const StudyInputs& in, const StudyPointInfo& p) {
   std::string s;
   for (std::size_t a = 0; a < in.axes.size(); ++a)
-    if (shape_axis(in.axes[a]))
+    if (shape_axis(in.axes[a]) && names_points(in, a))
       s += (s.empty() ? "" : ", ") + in.axes[a].label + " = " + in.axes[a].values[p.index[a]];
   return s.empty() ? "all" : s;
 }
@@ -47,10 +47,18 @@ std::vector<double> point_values(const StudyInputs& in, std::size_t point, const
   return v;
 }
 
+bool names_points(const StudyInputs& in, std::size_t axis) {
+  const auto& a = in.axes[axis];
+  if (a.seed) return false;
+  for (std::size_t b = 0; b < axis; ++b)
+    if (!a.group.empty() && in.axes[b].group == a.group) return false;
+  return true;
+}
+
 std::string point_title(const StudyInputs& in, std::size_t p) {
   std::string s;
   for (std::size_t a = 0; a < in.axes.size(); ++a)
-    if (!in.axes[a].seed)
+    if (names_points(in, a))
       s += (s.empty() ? "" : ", ") + in.axes[a].label + " = " + in.axes[a].values[in.points[p].index[a]];
   return s.empty() ? "all cases" : s;
 }

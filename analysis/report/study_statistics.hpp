@@ -71,7 +71,11 @@ struct StudyStatistics {
 /// The values of `key` over a point's measured cases.
 std::vector<double> point_values(const StudyInputs& in, std::size_t point, const std::string& key);
 
-/// "label = value, ..." over the point's non-seed axes, for tables and legends.
+/// Whether an axis' value names a point: not the seed, and the first of its zip group (the others
+/// move with it).
+bool names_points(const StudyInputs& in, std::size_t axis);
+
+/// "label = value, ..." over the axes that name points, for tables and legends.
 std::string point_title(const StudyInputs& in, std::size_t point);
 
 StudyStatistics study_statistics(const StudyInputs& in);
