@@ -75,11 +75,38 @@ TEST_F(CliStudy, RunsWritesTheReportAndReusesEveryCase) {
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("4 cases: 0 run, 4 reused"), std::string::npos) << again.output;
 
-  // A run without its end record is what a kill leaves: that case (only) runs again.
-  fs::remove(out / "cases" / "v-0.0_-100.0_seed-2" / "run.end.h5");
+  // A run without its end record and with restart data is what a kill leaves: that case (only)
+  // runs again, and with --overwrite, or the restart data would make `sphfrac run` refuse it.
+  const fs::path killed = out / "cases" / "v-0.0_-100.0_seed-2";
+  fs::remove(killed / "run.end.h5");
+  std::ofstream(killed / "run.restart.h5") << "left by a kill";
   const auto resumed = sphfrac({"study", file, "--no-plots", "-j", "1"});
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("4 cases: 1 run, 3 reused"), std::string::npos) << resumed.output;
+  EXPECT_TRUE(fs::exists(killed / "run.end.h5"));
+  EXPECT_FALSE(fs::exists(killed / "run.restart.h5"));
+}
+
+// A case the health checks stop (cases/stability/unstable_cfl.toml at its cfl = 2) is reported and
+// left out, the others are reported; the stopped case is not run again by the same build.
+TEST_F(CliStudy, AStoppedCaseIsReportedAndLeftOut) {
+  const std::string file =
+      write("cfl.toml", std::string("base = \"") + SPHFRAC_SOURCE_DIR +
+                            "/cases/stability/unstable_cfl.toml\"\n[[axes]]\nkey = \"time.cfl\"\n"
+                            "values = [0.3, 2.0]\n[set]\ntarget_count = 200\n");
+  const auto r = sphfrac({"study", file, "--no-plots"});
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("2 cases: 1 run, 0 reused, 1 stopped, 0 failed"), std::string::npos) << r.output;
+  const std::string md = read_text(dir_ / "cfl" / "study.md");
+  EXPECT_NE(md.find("| cfl-2.0 | stopped |"), std::string::npos) << md;
+  EXPECT_NE(md.find("energy_growth"), std::string::npos) << md;
+  EXPECT_NE(md.find("1 stopped by the solver"), std::string::npos) << md;
+  const std::string csv = read_text(dir_ / "cfl" / "study.csv");
+  EXPECT_NE(csv.find("\"cfl-2.0\",\"cfl-2.0\",stopped,"), std::string::npos) << csv;
+
+  const auto again = sphfrac({"study", file, "--no-plots"});
+  EXPECT_EQ(again.code, 1) << again.output;
+  EXPECT_NE(again.output.find("2 cases: 0 run, 1 reused, 1 stopped"), std::string::npos) << again.output;
 }
 
 TEST_F(CliStudy, BadStudyFileNamesFileAndKeyBeforeAnyRun) {
