@@ -89,7 +89,12 @@ void write_comparisons(std::ostream& o, const StudyInputs& in, const StudyStatis
   o << "\n## Differences between neighbouring points\n\n"
        "Each difference is the later point's mean minus the earlier one's, with its 95 % interval "
        "(Welch's t, unequal variances). **exceeds scatter**: the interval excludes 0. *inside scatter*: "
-       "the seeds scatter more than the points differ, so this study does not tell them apart.\n";
+       "the seeds scatter more than the points differ, so this study does not tell them apart.";
+  if (!st.resolution.empty())
+    o << " **resolved?** (for the differences that exceed the scatter): whether the difference also "
+         "exceeds the discretisation error at that resolution (the finest level's estimate; at a "
+         "coarser level, its error against the finest).";
+  o << "\n";
   const bool any_resolution = !st.resolution.empty();
   for (const auto& c : st.comparisons) {
     o << fmt::format("\n### {} → {}\n\n| quantity | difference | verdict |{}\n|---|---|---|{}\n",
@@ -107,9 +112,11 @@ void write_comparisons(std::ostream& o, const StudyInputs& in, const StudyStatis
       std::string resolved;
       if (any_resolution) {
         const auto r = c.resolved.find(s.key);
-        resolved = r == c.resolved.end() ? " unknown |"
-                   : r->second           ? " yes |"
-                                         : " no: within the resolution error |";
+        // Only a difference the seeds resolve can be asked whether the resolution does.
+        resolved = !d.exceeds_scatter()    ? " - |"
+                   : r == c.resolved.end() ? " unknown |"
+                   : r->second             ? " yes |"
+                                           : " no: within the resolution error |";
       }
       o << fmt::format("| {} | {} | {} |{}\n", s.label, difference_text(d), verdict, resolved);
     }

@@ -93,10 +93,21 @@ StudyStatistics study_statistics(const StudyInputs& in) {
       if (!records.empty()) f.study = convergence::analyse_study(records, specs);
     }
   }
-  auto finest_error = [&](std::size_t p, const std::string& key) -> std::optional<double> {
+  // The discretisation error of a quantity at a point's own resolution: the finest level's
+  // estimate there, a coarser level's error against the finest elsewhere.
+  auto resolution_error = [&](std::size_t p, const std::string& key) -> std::optional<double> {
     if (!has_resolution) return std::nullopt;
-    for (const auto& q : st.resolution[family_of_point[p]].study.quantities)
-      if (q.spec.key == key) return q.finest_error;
+    const auto& study = st.resolution[family_of_point[p]].study;
+    std::optional<double> dx;
+    for (std::size_t c : in.points[p].cases)
+      if (in.cases[c].measure) dx = in.cases[c].measure->record.spacing;
+    if (!dx) return std::nullopt;
+    for (const auto& q : study.quantities) {
+      if (q.spec.key != key) continue;
+      for (std::size_t k = 0; k < study.levels.size() && k < q.levels.size(); ++k)
+        if (std::abs(study.levels[k].spacing - *dx) <= 1e-6 * *dx)
+          return k + 1 == study.levels.size() ? q.finest_error : q.levels[k].error;
+    }
     return std::nullopt;
   };
 
@@ -111,7 +122,7 @@ StudyStatistics study_statistics(const StudyInputs& in) {
         if (a.empty() || b.empty()) continue;
         const Difference d = welch_difference(a, b);
         cmp.differences[s.key] = d;
-        const auto ea = finest_error(p, s.key), eb = finest_error(q, s.key);
+        const auto ea = resolution_error(p, s.key), eb = resolution_error(q, s.key);
         if (ea && eb) cmp.resolved[s.key] = std::abs(d.value) > std::max(*ea, *eb);
       }
       st.comparisons.push_back(std::move(cmp));

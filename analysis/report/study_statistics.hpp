@@ -50,8 +50,9 @@ struct PointComparison {
   std::size_t from = 0, to = 0;
   std::size_t axis = 0;
   std::map<std::string, Difference> differences;  ///< by quantity key: to - from
-  /// Per quantity, whether |difference| exceeds the resolution error estimate (the larger of the
-  /// two points' families); absent without a resolution axis or an estimate.
+  /// Per quantity, whether |difference| exceeds the discretisation error at the points' resolution
+  /// (the larger of the two: the finest level's estimate, or a coarser level's error against the
+  /// finest); absent without a resolution axis or an estimate.
   std::map<std::string, bool> resolved;
 };
 

@@ -97,3 +97,33 @@ TEST(StudyStatistics, ResolutionAxisGivesConvergeEstimates) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(StudyStatistics, ADifferenceIsResolvedWhenItExceedsTheResolutionError) {
+  // Two shapes 0.5 apart, each q = base + dx (first order), seeds +-1e-4, at dx = 4, 2, 1 mm.
+  StudyInputs in;
+  in.axes = {{"bodies.0.sides", "sides", {"3", "4"}, {3.0, 4.0}, "", false, false},
+             {"spacing", "spacing", {"0.004", "0.002", "0.001"}, {0.004, 0.002, 0.001}, "", false, true},
+             {"seed", "seed", {"1", "2"}, {1.0, 2.0}, "", true, false}};
+  const std::vector<double> dx{0.004, 0.002, 0.001};
+  for (std::size_t a = 0; a < 2; ++a)
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::size_t p = in.points.size();
+      in.points.push_back({"p" + std::to_string(p), {a, k, 0}, {}});
+      for (double s : {-1e-4, 1e-4}) {
+        in.points[p].cases.push_back(in.cases.size());
+        in.cases.push_back(measured(p, 1 + 0.5 * double(a) + dx[k] + s, dx[k]));
+      }
+    }
+  const auto st = analysis::study_statistics(in);
+  ASSERT_EQ(st.resolution.size(), 2u);   // one family per shape
+  ASSERT_EQ(st.comparisons.size(), 3u);  // 3 -> 4 sides at each spacing
+  for (const auto& c : st.comparisons) {
+    EXPECT_NEAR(c.differences.at("restitution_mean_speed").value, 0.5, 1e-9);
+    ASSERT_TRUE(c.resolved.count("restitution_mean_speed"));
+    EXPECT_TRUE(c.resolved.at("restitution_mean_speed"));  // 0.5 against errors of at most 0.003
+  }
+}
+
+}  // namespace
