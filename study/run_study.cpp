@@ -18,7 +18,7 @@ analysis::StudyInputs inputs_of(const StudyFile& s, const CasePlan& plan, const 
   in.command = o.command;
   in.overrides = s.overrides;
   for (const auto& a : s.axes)
-    in.axes.push_back({a.key, a.label, a.values, a.numbers, a.group, a.seed, a.resolution()});
+    in.axes.push_back({a.key, a.label, a.values, a.numbers, a.group, a.seed, a.resolution(), a.shown});
   for (const auto& p : plan.points) in.points.push_back({p.name, p.index, p.cases});
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
     const auto& r = runs[i];

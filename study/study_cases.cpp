@@ -44,7 +44,7 @@ std::vector<Unit> units_of(const StudyFile& s) {
 // value names the row).
 std::string part(const StudyFile& s, const Unit& u, std::size_t k) {
   const Axis& a = s.axes[u.axes.front()];
-  return value_slug(a.label) + "-" + value_slug(a.values[k]);
+  return value_slug(a.label) + "-" + value_slug(a.shown[k]);
 }
 
 }  // namespace

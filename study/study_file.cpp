@@ -106,7 +106,8 @@ void read_range(const Ctx& c, const toml::table& t, const std::string& where, Ax
 }
 
 Axis read_axis(const Ctx& c, const toml::table& t, const std::string& where) {
-  only_keys(c, t, where, {"key", "values", "from", "to", "step", "count", "label", "group", "role"});
+  only_keys(c, t, where,
+            {"key", "values", "from", "to", "step", "count", "label", "group", "role", "plot_values"});
   Axis a;
   const auto key = t["key"].value<std::string>();
   if (!key || key->empty()) c.fail(where + ".key", "missing: the scene key to vary, as --set spells it");
@@ -132,6 +133,20 @@ Axis read_axis(const Ctx& c, const toml::table& t, const std::string& where) {
     }
   } else {
     read_range(c, t, where, a);
+  }
+  a.shown = a.values;
+  if (const auto* pv = t.get("plot_values")) {
+    const auto* arr = pv->as_array();
+    if (!arr || arr->size() != a.values.size())
+      c.fail(where + ".plot_values",
+             fmt::format("must be an array of {} numbers, one per value", a.values.size()));
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      a.numbers[i] = number_of(*arr->get(i));
+      if (!a.numbers[i]) c.fail(where + ".plot_values", "must be numbers");
+      a.shown[i] = text_of(*arr->get(i));
+    }
+    if (std::set<std::string>(a.shown.begin(), a.shown.end()).size() != a.shown.size())
+      c.fail(where + ".plot_values", "a value is given twice");
   }
   if (std::set<std::string>(a.values.begin(), a.values.end()).size() != a.values.size())
     c.fail(where + ".values", "a value is given twice");

@@ -27,8 +27,11 @@ struct Axis {
   std::string label;                           ///< for names and reports; default: the key's last part
   std::vector<std::string> values;             ///< each as TOML text, ready for key=value
   std::vector<std::optional<double>> numbers;  ///< the value as a number (plots), none otherwise
-  std::string group;                           ///< zip group; "" = crossed with everything
-  bool seed = false;                           ///< the replicate axis the statistics average over
+  /// Each value as case names, tables and plots show it: `values`, or `plot_values` when given
+  /// (e.g. the tilt for a rotation, the aspect ratio for a size); `numbers` are then those.
+  std::vector<std::string> shown;
+  std::string group;  ///< zip group; "" = crossed with everything
+  bool seed = false;  ///< the replicate axis the statistics average over
   /// A resolution axis (spacing or target_count): the report studies convergence along it.
   bool resolution() const { return key == "spacing" || key == "target_count"; }
 };

@@ -24,7 +24,8 @@ std::string others(const StudyInputs& in, std::size_t p, std::size_t skip) {
   for (std::size_t a = 0; a < in.axes.size(); ++a)
     if (a != skip && !in.axes[a].seed &&
         (in.axes[a].group.empty() || in.axes[a].group != in.axes[skip].group))
-      s += (s.empty() ? "" : ", ") + in.axes[a].label + " = " + in.axes[a].values[in.points[p].index[a]];
+      s +=
+          (s.empty() ? "" : ", ") + in.axes[a].label + " = " + shown_value(in.axes[a], in.points[p].index[a]);
   return s;
 }
 

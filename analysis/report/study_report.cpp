@@ -53,7 +53,9 @@ void write_inputs(std::ostream& o, const StudyInputs& in) {
   for (const auto& a : in.axes) {
     o << fmt::format(" `{}` ({}{}{}):", a.key, a.label, a.seed ? ", the seed axis" : "",
                      a.group.empty() ? "" : ", zipped in " + a.group);
-    for (const auto& v : a.values) o << " " << v;
+    for (std::size_t i = 0; i < a.values.size(); ++i)
+      o << " " << a.values[i]
+        << (shown_value(a, i) == a.values[i] ? "" : " (" + a.label + " " + shown_value(a, i) + ")");
     o << ";";
   }
   o << fmt::format(
@@ -225,6 +227,7 @@ void write_study_json(std::ostream& o, const StudyInputs& in, const StudyStatist
     axes.push_back({{"key", a.key},
                     {"label", a.label},
                     {"values", a.values},
+                    {"shown", a.shown.empty() ? a.values : a.shown},
                     {"group", a.group},
                     {"seed", a.seed},
                     {"resolution", a.resolution}});

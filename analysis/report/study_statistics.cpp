@@ -30,7 +30,7 @@ std::string family_name(const StudyInputs& in, const StudyPointInfo& p) {
   std::string s;
   for (std::size_t a = 0; a < in.axes.size(); ++a)
     if (shape_axis(in.axes[a]) && names_points(in, a))
-      s += (s.empty() ? "" : ", ") + in.axes[a].label + " = " + in.axes[a].values[p.index[a]];
+      s += (s.empty() ? "" : ", ") + in.axes[a].label + " = " + shown_value(in.axes[a], p.index[a]);
   return s.empty() ? "all" : s;
 }
 
@@ -59,7 +59,8 @@ std::string point_title(const StudyInputs& in, std::size_t p) {
   std::string s;
   for (std::size_t a = 0; a < in.axes.size(); ++a)
     if (names_points(in, a))
-      s += (s.empty() ? "" : ", ") + in.axes[a].label + " = " + in.axes[a].values[in.points[p].index[a]];
+      s +=
+          (s.empty() ? "" : ", ") + in.axes[a].label + " = " + shown_value(in.axes[a], in.points[p].index[a]);
   return s.empty() ? "all cases" : s;
 }
 

@@ -20,7 +20,13 @@ struct StudyAxisInfo {
   std::vector<std::optional<double>> numbers;  ///< numeric values, where they are numbers
   std::string group;                           ///< zip group, "" alone
   bool seed = false, resolution = false;
+  std::vector<std::string> shown;  ///< the values as names and reports show them; empty: `values`
 };
+
+/// Value i of an axis as reports show it.
+inline const std::string& shown_value(const StudyAxisInfo& a, std::size_t i) {
+  return a.shown.empty() ? a.values[i] : a.shown[i];
+}
 
 struct StudyCaseInfo {
   std::string name;

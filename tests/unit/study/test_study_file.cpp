@@ -193,9 +193,35 @@ TEST(StudyFile, ExampleStudiesParseAndTheirScenesLoad) {
     ASSERT_NE(s.seed_axis(), nullptr);
     EXPECT_EQ(s.seed_axis()->values.size(), 5u);
     EXPECT_EQ(plan.cases.size(), plan.points.size() * 5);
-    if (std::string(name) != "polygons")
+    if (std::string(name) != "polygons") {
       EXPECT_EQ(study::load_case_scenes(s, plan).size(), plan.cases.size());
+    }
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(StudyFile, PlotValuesNameTheCasesAndGiveTheNumbers) {
+  const auto s = parse(R"(
+base = "b.toml"
+[[axes]]
+key = "bodies.0.rotation_deg"
+label = "tilt"
+values = [45.0, 30.0]
+plot_values = [0, 15]
+)");
+  EXPECT_EQ(s.axes[0].shown, (std::vector<std::string>{"0", "15"}));
+  EXPECT_EQ(*s.axes[0].numbers[1], 15.0);
+  const auto plan = study::expand_cases(s);
+  EXPECT_EQ(plan.cases[1].name, "tilt-15");
+  EXPECT_EQ(plan.cases[1].overrides.back(), "bodies.0.rotation_deg=30.0");
+  EXPECT_EQ(error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\nvalues = [1, 2]\nplot_values = [1]\n").first,
+            "axes[0].plot_values");
+  EXPECT_EQ(
+      error_of("base = \"b\"\n[[axes]]\nkey = \"a\"\nvalues = [1, 2]\nplot_values = [1, \"x\"]\n").first,
+      "axes[0].plot_values");
 }
 
 }  // namespace

@@ -24,9 +24,9 @@ analysis::StudyCaseInfo measured(std::size_t point, double e, double dx = 0.002)
 // Axis "shape" with `n` values crossed with 3 seeds; point p's seeds measure values[p].
 StudyInputs shapes(const std::vector<std::vector<double>>& values) {
   StudyInputs in;
-  analysis::StudyAxisInfo shape{"bodies.0.sides", "sides", {}, {}, "", false, false};
+  analysis::StudyAxisInfo shape{"bodies.0.sides", "sides", {}, {}, "", false, false, {}};
   for (std::size_t p = 0; p < values.size(); ++p) shape.values.push_back(std::to_string(p + 3));
-  in.axes = {shape, {"seed", "seed", {"1", "2", "3"}, {1.0, 2.0, 3.0}, "", true, false}};
+  in.axes = {shape, {"seed", "seed", {"1", "2", "3"}, {1.0, 2.0, 3.0}, "", true, false, {}}};
   for (std::size_t p = 0; p < values.size(); ++p) {
     in.points.push_back({"sides-" + shape.values[p], {p, 0}, {}});
     for (double v : values[p]) {
@@ -72,8 +72,8 @@ TEST(StudyStatistics, ALeftOutCaseShrinksItsPoint) {
 TEST(StudyStatistics, ResolutionAxisGivesConvergeEstimates) {
   // q = 1 + dx (first order) at dx = 4, 2, 1 mm, two seeds scattering by +-0.0001.
   StudyInputs in;
-  in.axes = {{"spacing", "spacing", {"0.004", "0.002", "0.001"}, {0.004, 0.002, 0.001}, "", false, true},
-             {"seed", "seed", {"1", "2"}, {1.0, 2.0}, "", true, false}};
+  in.axes = {{"spacing", "spacing", {"0.004", "0.002", "0.001"}, {0.004, 0.002, 0.001}, "", false, true, {}},
+             {"seed", "seed", {"1", "2"}, {1.0, 2.0}, "", true, false, {}}};
   const std::vector<double> dx{0.004, 0.002, 0.001};
   for (std::size_t p = 0; p < 3; ++p) {
     in.points.push_back({"spacing-" + in.axes[0].values[p], {p, 0}, {}});
@@ -103,9 +103,9 @@ namespace {
 TEST(StudyStatistics, ADifferenceIsResolvedWhenItExceedsTheResolutionError) {
   // Two shapes 0.5 apart, each q = base + dx (first order), seeds +-1e-4, at dx = 4, 2, 1 mm.
   StudyInputs in;
-  in.axes = {{"bodies.0.sides", "sides", {"3", "4"}, {3.0, 4.0}, "", false, false},
-             {"spacing", "spacing", {"0.004", "0.002", "0.001"}, {0.004, 0.002, 0.001}, "", false, true},
-             {"seed", "seed", {"1", "2"}, {1.0, 2.0}, "", true, false}};
+  in.axes = {{"bodies.0.sides", "sides", {"3", "4"}, {3.0, 4.0}, "", false, false, {}},
+             {"spacing", "spacing", {"0.004", "0.002", "0.001"}, {0.004, 0.002, 0.001}, "", false, true, {}},
+             {"seed", "seed", {"1", "2"}, {1.0, 2.0}, "", true, false, {}}};
   const std::vector<double> dx{0.004, 0.002, 0.001};
   for (std::size_t a = 0; a < 2; ++a)
     for (std::size_t k = 0; k < 3; ++k) {
