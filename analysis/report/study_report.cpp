@@ -53,9 +53,10 @@ void write_inputs(std::ostream& o, const StudyInputs& in) {
   for (const auto& a : in.axes) {
     o << fmt::format(" `{}` ({}{}{}):", a.key, a.label, a.seed ? ", the seed axis" : "",
                      a.group.empty() ? "" : ", zipped in " + a.group);
+    // With plot_values, each value with what the tables show for it.
+    const bool shown = !a.shown.empty() && a.shown != a.values;
     for (std::size_t i = 0; i < a.values.size(); ++i)
-      o << " " << a.values[i]
-        << (shown_value(a, i) == a.values[i] ? "" : " (" + a.label + " " + shown_value(a, i) + ")");
+      o << " " << a.values[i] << (shown ? " (" + a.label + " " + shown_value(a, i) + ")" : "");
     o << ";";
   }
   o << fmt::format(
