@@ -181,8 +181,8 @@ TEST(StudyFile, CaseNamesStayWhenAValueIsAdded) {
 
 namespace {
 
-// The example studies parse; those that need only today's scene keys load every case's scene.
-// polygons.toml needs the regular_polygon shape (branch `shapes`): it is only parsed.
+// The example studies parse and every case's scene loads (the plate clearance, the target count
+// and the shapes of every case are checked by the scene loader).
 TEST(StudyFile, ExampleStudiesParseAndTheirScenesLoad) {
   const std::filesystem::path dir = std::filesystem::path(SPHFRAC_SOURCE_DIR) / "cases/studies";
   for (const char* name : {"square_tilt", "rectangles", "annuli", "disc_resolution", "polygons"}) {
@@ -193,9 +193,7 @@ TEST(StudyFile, ExampleStudiesParseAndTheirScenesLoad) {
     ASSERT_NE(s.seed_axis(), nullptr);
     EXPECT_EQ(s.seed_axis()->values.size(), 5u);
     EXPECT_EQ(plan.cases.size(), plan.points.size() * 5);
-    if (std::string(name) != "polygons") {
-      EXPECT_EQ(study::load_case_scenes(s, plan).size(), plan.cases.size());
-    }
+    EXPECT_EQ(study::load_case_scenes(s, plan).size(), plan.cases.size());
   }
 }
 
