@@ -185,7 +185,8 @@ namespace {
 // and the shapes of every case are checked by the scene loader).
 TEST(StudyFile, ExampleStudiesParseAndTheirScenesLoad) {
   const std::filesystem::path dir = std::filesystem::path(SPHFRAC_SOURCE_DIR) / "cases/studies";
-  for (const char* name : {"square_tilt", "rectangles", "annuli", "disc_resolution", "polygons"}) {
+  for (const char* name :
+       {"square_tilt", "rectangles", "annuli", "disc_resolution", "disc_resolution_small", "polygons"}) {
     SCOPED_TRACE(name);
     auto s = study::read_study_file(dir / (std::string(name) + ".toml"));
     s.out = std::filesystem::temp_directory_path() / ("sphfrac_study_examples_" + std::to_string(::getpid()));
