@@ -30,7 +30,6 @@ std::string seeds_text(const std::vector<std::uint64_t>& seeds) {
   return s;
 }
 
-
 // Relative error where the reference is non-zero for this quantity, else the absolute error.
 bool plots_relative(const QuantityStudy& q) { return q.reference_value && *q.reference_value != 0; }
 

@@ -23,26 +23,29 @@ lattice = "rings"
 [time]
 end = 1e-3
 [output]
-dir = ')" + ::testing::TempDir() +
-         "sphfrac-resolution-test'\n";
+dir = ')" +
+         ::testing::TempDir() + "sphfrac-resolution-test'\n";
 }
 
 TEST(ResolutionOverride, SpacingReplacesTargetCount) {
   const sim::Scene s = sim::parse_scene(scene("target_count = 500"), kFile, {"spacing=0.004"});
   EXPECT_FALSE(s.target_count.has_value());
   EXPECT_REL("spacing", s.spacing, 0.004, 1e-15);
-  EXPECT_EQ(s.toml_text.find("target_count"), std::string::npos) << "the stored scene still names target_count";
+  EXPECT_EQ(s.toml_text.find("target_count"), std::string::npos)
+      << "the stored scene still names target_count";
 }
 
 TEST(ResolutionOverride, TargetCountReplacesSpacing) {
   const sim::Scene s = sim::parse_scene(scene("spacing = 0.004"), kFile, {"target_count=1000"});
   ASSERT_TRUE(s.target_count.has_value());
   EXPECT_EQ(*s.target_count, 1000);
-  EXPECT_REL("spacing near sqrt(area / N)", s.spacing, std::sqrt(std::numbers::pi * 0.05 * 0.05 / 1000), 0.05);
+  EXPECT_REL("spacing near sqrt(area / N)", s.spacing, std::sqrt(std::numbers::pi * 0.05 * 0.05 / 1000),
+             0.05);
 }
 
 TEST(ResolutionOverride, TheLastResolutionOverrideWins) {
-  const sim::Scene s = sim::parse_scene(scene("target_count = 500"), kFile, {"target_count=800", "spacing=0.003"});
+  const sim::Scene s =
+      sim::parse_scene(scene("target_count = 500"), kFile, {"target_count=800", "spacing=0.003"});
   EXPECT_FALSE(s.target_count.has_value());
   EXPECT_REL("spacing", s.spacing, 0.003, 1e-15);
 }
