@@ -100,7 +100,6 @@ void Solver<D>::evaluate_forces() {
     p_.sound_speed[i] = m.sound_speed(p_.rho[i]);
     p_.stress[i] = -p_.pressure[i] * Mat3::Identity();
     if (elastic) p_.stress[i] += p_.S[i];
-    p_.a[i].setZero();
   }
   StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0};
   core_seconds_ += seconds_since(t0);

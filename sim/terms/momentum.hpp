@@ -36,6 +36,7 @@ struct MomentumPair {
   [[gnu::always_inline]] void add(std::size_t i, const PairView<D>& q, Sum& sum) const {
     sum.acc += p->mass[q.j] * (((*s)[i] + (*s)[q.j]) * q.grad_w);
   }
+  /// Assigns, not adds: the forces pass starts every acceleration here (the other terms add).
   void store(std::size_t i, const Sum& sum) const { p->a[i] = sum.acc; }
 };
 
