@@ -19,11 +19,12 @@ namespace sim {
 
 template <int D>
 Solver<D>::Solver(Particles<D> particles, SolverSetup<D> setup, std::vector<std::unique_ptr<Term<D>>> terms,
-                  std::unique_ptr<NeighborSearch<D>> search)
+                  std::unique_ptr<NeighborSearch<D>> search, std::unique_ptr<Halo<D>> halo)
     : p_(std::move(particles)),
       setup_(std::move(setup)),
       terms_(std::move(terms)),
-      search_(std::move(search)) {
+      search_(std::move(search)),
+      halo_(std::move(halo)) {
   for (auto& t : terms_) {
     t->allocate(p_);
     // The terms with a share in the passes, found once (the passes are composed of their types).
@@ -32,6 +33,7 @@ Solver<D>::Solver(Particles<D> particles, SolverSetup<D> setup, std::vector<std:
     if (auto* v = dynamic_cast<ArtificialViscosity<D>*>(t.get())) viscosity_ = v;
     if (auto* a = dynamic_cast<ArtificialStress<D>*>(t.get())) artificial_stress_ = a;
   }
+  if (halo_) halo_->distribute(p_, setup_.kernel.support());
   evaluate_forces();
   set_health_references();
 }
@@ -42,9 +44,10 @@ void Solver<D>::set_health_references() {
   e0_ = energies().total();
   region_min_.setConstant(-std::numeric_limits<double>::infinity());
   region_max_.setConstant(std::numeric_limits<double>::infinity());
-  if (p_.size() > 0) {
-    Vec<D> lo = p_.x[0], hi = p_.x[0];
-    for (const auto& x : p_.x) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  if (reduce().sum(static_cast<double>(p_.owned())) > 0) {
+    Vec<D> lo = Vec<D>::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (std::size_t i = 0; i < p_.owned(); ++i) lo = lo.cwiseMin(p_.x[i]), hi = hi.cwiseMax(p_.x[i]);
+    for (int a = 0; a < D; ++a) lo[a] = reduce().min(lo[a]), hi[a] = reduce().max(hi[a]);
     const double size = std::max((hi - lo).maxCoeff(), setup_.dx);
     for (int a = 0; a < D; ++a)
       if (!setup_.box.periodic[a]) {
@@ -84,6 +87,7 @@ void Solver<D>::evaluate_forces() {
   if (term_seconds_.size() != terms_.size()) term_seconds_.assign(terms_.size(), 0.0);
   auto t0 = Clock::now();
   try {
+    if (halo_) search_->set_layout({p_.id.data(), p_.owned(), halo_->version()});
     search_->build(p_.x, setup_.kernel, pairs_);
   } catch (const NeighborSearchError& e) {  // a health stop: the run ends with its last good state
     stop("neighbour_search", p_.size(), e.what(),
@@ -101,13 +105,14 @@ void Solver<D>::evaluate_forces() {
     p_.stress[i] = -p_.pressure[i] * Mat3::Identity();
     if (elastic) p_.stress[i] += p_.S[i];
   }
-  StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0};
+  StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0, reduce()};
   core_seconds_ += seconds_since(t0);
   for (std::size_t q = 0; q < terms_.size(); ++q) {
     terms_[q]->prepare(ctx);
     term_seconds_[q] += seconds_since(t0);
   }
   const bool corrected = !p_.gradient_correction.empty();
+  if (corrected) refresh_ghosts({bytes_of(p_.gradient_correction)});  // the momentum pass reads B_j
   scaled_stress_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i)
@@ -115,8 +120,8 @@ void Solver<D>::evaluate_forces() {
         scaled_stress<D>(p_.stress[i], p_.rho[i], corrected ? &p_.gradient_correction[i] : nullptr);
   // The forces pass: momentum, then the force terms the scene chose, in one neighbour walk.
   const MomentumPair<D> momentum{&p_, &scaled_stress_};
-  compose([&](auto&... pair) { gather<D>(pairs_, n, pair...); }, std::tuple<MomentumPair<D>>(momentum),
-          pair_of(viscosity_, ctx), pair_of(artificial_stress_, ctx));
+  compose([&](auto&... pair) { gather<D>(pairs_, p_.owned(), pair...); },
+          std::tuple<MomentumPair<D>>(momentum), pair_of(viscosity_, ctx), pair_of(artificial_stress_, ctx));
   forces_pass_seconds_ += seconds_since(t0);
   for (std::size_t q = 0; q < terms_.size(); ++q) {
     terms_[q]->finish(ctx);
@@ -125,6 +130,8 @@ void Solver<D>::evaluate_forces() {
   // Clamped particles neither move nor accelerate; their density and stress still evolve.
   for (std::size_t i = 0; i < n; ++i)
     if (p_.clamped[i]) p_.a[i].setZero();
+  // Ghosts take their owners' accelerations: the kick then moves them as their owners.
+  refresh_ghosts({bytes_of(p_.a)});
 }
 
 template <int D>
@@ -143,13 +150,17 @@ StepInfo Solver<D>::choose_time_step() const {
   auto consider = [&](double dt, const std::string& name) {
     if (dt < best.dt) best = {dt, name};
   };
+  // Every criterion over all processes (the same step and limiter on each): the maxima are over
+  // real particles' values (ghosts are copies), and each dt falls as its maximum grows.
+  signal = reduce().max(signal);
+  amax = reduce().max(amax);
   if (signal > 0) consider(setup_.time.cfl * h / signal, "cfl");
   if (amax > 0) consider(setup_.time.force_factor * std::sqrt(h / amax), "force");
   StepContext<D> ctx{
       const_cast<Particles<D>&>(p_), pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0};
   for (const auto& t : terms_) {
     TimeStepLimit lim = t->time_step(ctx);
-    consider(lim.dt, lim.criterion);
+    consider(reduce().min(lim.dt), lim.criterion);
   }
   best.criterion_dt = best.dt;
   // Never step past the end time by more than round-off.
@@ -209,11 +220,13 @@ StepInfo Solver<D>::advance() {
   for (std::size_t i = 0; i < n; ++i)
     if (!p_.clamped[i]) p_.v[i] += kick * p_.a[i];
   // Strain rates with v_{n+1/2} on the pairs at x_n, then integrate density, stress, damage, x.
-  StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, dt};
+  StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, dt, reduce()};
   integrate_seconds_ += seconds_since(t0);
   // The rates pass: the strain rates the scene chose, in one neighbour walk.
-  compose([&](auto&... pair) { gather<D>(pairs_, n, pair...); }, std::tuple<>(), pair_of(continuity_, ctx),
-          pair_of(elasticity_, ctx));
+  compose([&](auto&... pair) { gather<D>(pairs_, p_.owned(), pair...); }, std::tuple<>(),
+          pair_of(continuity_, ctx), pair_of(elasticity_, ctx));
+  if (!p_.S.empty()) refresh_ghosts({bytes_of(p_.drho), bytes_of(p_.S)});
+  else refresh_ghosts({bytes_of(p_.drho)});
   rates_pass_seconds_ += seconds_since(t0);
   for (std::size_t q = 0; q < terms_.size(); ++q) {
     terms_[q]->update(p_, dt);
@@ -229,9 +242,10 @@ StepInfo Solver<D>::advance() {
   time_ += dt;
   last_dt_ = dt;
   ++steps_;
+  if (halo_) halo_->update(p_, setup_.kernel.support());
   integrate_seconds_ += seconds_since(t0);
   evaluate_forces();
-  StepContext<D> after{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, dt};
+  StepContext<D> after{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, dt, reduce()};
   for (auto& t : terms_) t->after_step(after, dt);
   const auto check0 = std::chrono::steady_clock::now();
   check_health();
@@ -242,7 +256,15 @@ StepInfo Solver<D>::advance() {
 template <int D>
 void Solver<D>::restore_last_good() {
   if (!last_good_.valid) return;  // no step taken yet: the state is the initial one
+  const std::size_t owned = p_.owned();  // the same before and after the step (nothing migrates)
   for_each_state_field<D>([&](const char*, auto field) { (p_.*field).swap(last_good_.p.*field); });
+  if (halo_) {  // the ghosts may have changed since the copy: choose them again, from the owners
+    Particles<D>::for_each_field([&](const char*, auto field) {
+      if (!(p_.*field).empty()) (p_.*field).resize(owned);
+    });
+    p_.ghosts = 0;
+    halo_->rebuild(p_, setup_.kernel.support());
+  }
   for (auto& t : terms_) t->restore_last_good();
   last_good_.valid = false;
   time_ = last_good_.time;
@@ -285,6 +307,7 @@ constexpr std::size_t components() {
 
 template <int D>
 void Solver<D>::save_state(io::RestartState& s) const {
+  if (halo_) throw std::logic_error("restart data of a run spread over several processes is not written yet");
   for_each_state_field<D>(
       [&](const char* name, auto field) { s.arrays[std::string("particles.") + name] = flatten(p_.*field); });
   s.scalars["solver.time"] = time_;
@@ -297,6 +320,7 @@ void Solver<D>::save_state(io::RestartState& s) const {
 
 template <int D>
 void Solver<D>::load_state(const io::RestartState& s) {
+  if (halo_) throw std::logic_error("resuming a run spread over several processes is not supported yet");
   auto scalar = [&](const std::string& key) {
     const auto it = s.scalars.find(key);
     if (it == s.scalars.end()) throw std::invalid_argument("missing value " + key);
@@ -370,7 +394,7 @@ void Solver<D>::check_time_step(const StepInfo& info) {
   const bool by_damage = info.limiter == "damage" && !p_.damage_root_rate.empty();
   std::size_t worst = 0;
   double worst_value = -1;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  for (std::size_t i = 0; i < p_.owned(); ++i) {
     const double v = info.limiter == "cfl" ? p_.sound_speed[i] + synchronized_velocity(i).norm()
                      : by_damage           ? p_.damage_root_rate[i]
                                            : p_.a[i].norm();
@@ -416,8 +440,8 @@ template <int D>
 void Solver<D>::check_health() const {
   // Cheap: one pass over the integrated fields; stops before NaN reaches any output. The pass on
   // the step's threads finds the first particle with a problem, the message is made for it alone
-  // (the particle a serial pass would have stopped at).
-  const std::size_t n = p_.size();
+  // (the particle a serial pass would have stopped at). Ghosts are checked by their owners.
+  const std::size_t n = p_.owned();
   // The field that is not finite (or the density not positive), else nullptr.
   auto not_finite = [&](std::size_t i) -> const char* {
     if (!p_.x[i].allFinite()) return "position";
@@ -436,6 +460,11 @@ void Solver<D>::check_health() const {
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles) reduction(min : first)
   for (std::size_t i = 0; i < n; ++i)
     if (not_finite(i) || out_of_region(i)) first = std::min(first, i);
+  // A stop is taken by every process: the one that found the problem names it, the others say so.
+  if (halo_ && halo_->any(first < n) && first == n)
+    throw SolverError("another", -1, "", time_, steps_,
+                      fmt::format("stopped at t = {:.6e} s, step {}: another process failed a health check",
+                                  time_, steps_));
   if (first < n) {
     const std::size_t i = first;
     if (const char* bad = not_finite(i)) {
@@ -468,16 +497,21 @@ void Solver<D>::check_health() const {
   }
   StepContext<D> ctx{
       const_cast<Particles<D>&>(p_), pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, last_dt_};
+  std::optional<HealthIssue> term_issue;
   for (const auto& t : terms_)
-    if (auto issue = t->health(ctx, setup_.health))
-      stop(issue->check, issue->index, issue->quantity, issue->cause);
+    if (!term_issue) term_issue = t->health(ctx, setup_.health);
+  if (halo_ && halo_->any(term_issue.has_value()) && !term_issue)
+    throw SolverError("another", -1, "", time_, steps_,
+                      fmt::format("stopped at t = {:.6e} s, step {}: another process failed a health check",
+                                  time_, steps_));
+  if (term_issue) stop(term_issue->check, term_issue->index, term_issue->quantity, term_issue->cause);
   // Energy growth: the scheme only dissipates (artificial viscosity), so E - E_0 - W_external must not grow.
   if (e0_ > 0) {
     const double growth = (energies().total() - e0_ - external_work()) / e0_;
     if (growth > setup_.health.energy_growth) {
       std::size_t worst = 0;
       double worst_v = -1;
-      for (std::size_t i = 0; i < p_.size(); ++i) {
+      for (std::size_t i = 0; i < p_.owned(); ++i) {
         const double v = synchronized_velocity(i).norm();
         if (v > worst_v) worst = i, worst_v = v;
       }
@@ -511,8 +545,9 @@ Energies Solver<D>::energies() const {
   // wake, and spin, the second thread once a step.
   const ScopedThreads threads(tuner_.threads());
   // Each particle's terms on the step's threads, then the sums in particle order on one: the same
-  // additions in the same order whatever the thread count.
-  const std::size_t n = p_.size();
+  // additions in the same order whatever the thread count. Spread over processes, the run's sums
+  // are sums of each process's (these diagnostics then round differently; the state does not).
+  const std::size_t n = p_.owned();
   energy_terms_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
@@ -534,6 +569,8 @@ Energies Solver<D>::energies() const {
     e.elastic += t[1];
     e.elastic += t[2];  // + 0.0 where there is no shear modulus: the sum is unchanged
   }
+  e.kinetic = reduce().sum(e.kinetic);
+  e.elastic = reduce().sum(e.elastic);
   energies_ = e;
   energies_version_ = state_version_;
   return e;
@@ -542,7 +579,8 @@ Energies Solver<D>::energies() const {
 template <int D>
 Vec<D> Solver<D>::momentum() const {
   Vec<D> mom = Vec<D>::Zero();
-  for (std::size_t i = 0; i < p_.size(); ++i) mom += p_.mass[i] * synchronized_velocity(i);
+  for (std::size_t i = 0; i < p_.owned(); ++i) mom += p_.mass[i] * synchronized_velocity(i);
+  for (int a = 0; a < D; ++a) mom[a] = reduce().sum(mom[a]);
   return mom;
 }
 

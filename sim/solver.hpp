@@ -11,6 +11,7 @@
 
 #include "sim/core/thread_tuner.hpp"
 #include "sim/neighbor/neighbor_search.hpp"
+#include "sim/parallel/halo.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/terms/term.hpp"
 
@@ -74,8 +75,10 @@ struct Energies {
 template <int D>
 class Solver {
  public:
+  /// `halo`: the processes a run is spread over (none: this process holds every particle). With
+  /// one, every process builds the solver from the same full particle set and keeps its share.
   Solver(Particles<D> particles, SolverSetup<D> setup, std::vector<std::unique_ptr<Term<D>>> terms,
-         std::unique_ptr<NeighborSearch<D>> search);
+         std::unique_ptr<NeighborSearch<D>> search, std::unique_ptr<Halo<D>> halo = nullptr);
 
   /// Advance one step of the staggered leapfrog (see terms/term.hpp); returns the step taken.
   /// Each step runs on the thread count the tuner picked (core/thread_tuner.hpp; the result does
@@ -145,11 +148,18 @@ class Solver {
                          const std::string& cause) const;
   void check_time_step(const StepInfo& info);
   StepInfo choose_time_step() const;
+  /// How values computed over this process's particles combine into the run's.
+  const Reduction& reduce() const { return halo_ ? static_cast<const Reduction&>(*halo_) : Reduction::alone(); }
+  /// Copy the owners' values of these fields into the ghosts (nothing without a halo).
+  void refresh_ghosts(std::initializer_list<FieldBytes> fields) {
+    if (halo_) halo_->refresh(fields);
+  }
 
   Particles<D> p_;
   SolverSetup<D> setup_;
   std::vector<std::unique_ptr<Term<D>>> terms_;
   std::unique_ptr<NeighborSearch<D>> search_;
+  std::unique_ptr<Halo<D>> halo_;
   // The terms with a share in the two passes (null: not in the scene); they stay owned by terms_.
   Continuity<D>* continuity_ = nullptr;
   Elasticity<D>* elasticity_ = nullptr;

@@ -27,7 +27,7 @@ void resize_pairs(NeighborList<D>& out, std::size_t n) {
 }  // namespace
 
 template <int D>
-void build_transpose(NeighborList<D>& out) {
+void build_transpose(NeighborList<D>& out, const std::vector<std::uint32_t>& row_order) {
   const std::size_t n = out.particles();
   const std::size_t pairs = out.j.size();
   out.lower_offset.assign(n + 1, 0);
@@ -47,8 +47,10 @@ void build_transpose(NeighborList<D>& out) {
     const std::size_t lo = n * b / used, hi = n * (b + 1) / used;
     std::uint32_t* cursor = out.cursor.data() + b * n;
     std::fill(cursor, cursor + n, 0u);  // each block clears its own counters
-    for (std::size_t i = lo; i < hi; ++i)
-      for (std::uint32_t k = out.offset[i]; k < out.offset[i + 1]; ++k) ++cursor[out.j[k]];
+    const bool reordered = !row_order.empty();
+    auto row = [&](std::size_t pos) -> std::size_t { return reordered ? row_order[pos] : pos; };
+    for (std::size_t pos = lo; pos < hi; ++pos)
+      for (std::uint32_t k = out.offset[row(pos)]; k < out.offset[row(pos) + 1]; ++k) ++cursor[out.j[k]];
 #pragma omp barrier
 #pragma omp single
     {  // serial, n x blocks additions: cheaper than the two barriers a parallel version needs
@@ -63,23 +65,45 @@ void build_transpose(NeighborList<D>& out) {
       }
       out.lower_offset[n] = next;
     }
-    for (std::size_t i = lo; i < hi; ++i)
+    for (std::size_t pos = lo; pos < hi; ++pos) {
+      const std::size_t i = row(pos);
       for (std::uint32_t k = out.offset[i]; k < out.offset[i + 1]; ++k) {
         const std::uint32_t at = cursor[out.j[k]]++;
         out.lower_i[at] = static_cast<std::uint32_t>(i);
         out.lower_pair[at] = k;
       }
+    }
   }
 }
 
 template <int D>
-void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& out) {
+void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& out,
+                       const GhostLayout& layout) {
   const std::size_t n = x.size();
   out.offset.assign(n + 1, 0);
+  out.key.clear();
+  out.by_key.clear();
   if (n == 0) {
     out.j.clear();
     return;
   }
+  // With ghosts, the id order (owned and ghosts are each ascending: a merge would do, a sort is
+  // simpler and runs only when the candidates are searched).
+  const bool by_id = layout.any(n);
+  const std::size_t owned = by_id ? layout.owned : n;
+  if (by_id) {
+    out.by_key.resize(n);
+    for (std::size_t i = 0; i < n; ++i) out.by_key[i] = static_cast<std::uint32_t>(i);
+    std::sort(out.by_key.begin(), out.by_key.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return layout.id[a] < layout.id[b]; });
+    out.key.resize(n);
+    for (std::size_t r = 0; r < n; ++r) out.key[out.by_key[r]] = static_cast<std::uint32_t>(r);
+  }
+  // Each pair once, in the row of its lower index (lower id with ghosts; no pair of two ghosts).
+  auto in_row_of = [&](std::size_t i, std::uint32_t j) {
+    if (!by_id) return j > i;
+    return out.key[j] > out.key[i] && (i < owned || j < owned);
+  };
 
   // Grid: the periodic box on periodic axes, the particles' bounding box elsewhere.
   std::array<double, D> lo{}, cell{};
@@ -166,7 +190,7 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
       const long lin = linear(nc);
       for (std::uint32_t s = cell_start_[lin]; s < cell_start_[lin + 1]; ++s) {
         const std::uint32_t j = sorted_[s];
-        if (j > i) visit(j);  // each pair once, in the row of its lower index
+        if (in_row_of(i, j)) visit(j);
       }
       int a = 0;
       while (a < D && ++it[a] == axis_count[a]) it[a++] = 0;
@@ -193,13 +217,17 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
     for_each_candidate(i, [&](std::uint32_t j) {
       if (box_.wrap(x[i] - x[j]).squaredNorm() < radius2) out.j[k++] = j;
     });
-    std::sort(out.j.begin() + out.offset[i], out.j.begin() + out.offset[i + 1]);
+    if (by_id)
+      std::sort(out.j.begin() + out.offset[i], out.j.begin() + out.offset[i + 1],
+                [&](std::uint32_t a, std::uint32_t b) { return out.key[a] < out.key[b]; });
+    else
+      std::sort(out.j.begin() + out.offset[i], out.j.begin() + out.offset[i + 1]);
   }
 }
 
 template <int D>
 void CellList<D>::build(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, NeighborList<D>& out) {
-  find(x, kernel.support(), index_);
+  find(x, kernel.support(), index_, this->layout_);
   fill_pairs(x, kernel, box_, index_, out);
 }
 
@@ -236,7 +264,7 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
       if (r2 < support2) fill_pair(out, k++, j, std::sqrt(r2), kernel);
     }
   }
-  build_transpose(out);
+  build_transpose(out, candidates.by_key);
   out.attach(x, box);
 }
 
@@ -266,12 +294,12 @@ void brute_force_neighbors(const std::vector<Vec<D>>& x, const Kernel<D>& kernel
     }
     out.offset[i + 1] = static_cast<std::uint32_t>(out.j.size());
   }
-  build_transpose(out);
+  build_transpose(out, {});
   out.attach(x, box);
 }
 
-template void build_transpose<2>(NeighborList<2>&);
-template void build_transpose<3>(NeighborList<3>&);
+template void build_transpose<2>(NeighborList<2>&, const std::vector<std::uint32_t>&);
+template void build_transpose<3>(NeighborList<3>&, const std::vector<std::uint32_t>&);
 template class CellList<2>;
 template class CellList<3>;
 template void fill_pairs<2>(const std::vector<Vec<2>>&, const Kernel<2>&, const PeriodicBox<2>&,

@@ -8,16 +8,20 @@
 namespace sim {
 
 /// Neighbour indices only, CSR: the neighbours j > i of i are j[offset[i] .. offset[i+1]), ascending.
+/// With ghosts (GhostLayout), "j > i" and "ascending" are by id: key[i] is i's place in id order and
+/// by_key the particles in that order (both empty without ghosts: the index order is the id order).
 struct PairIndex {
   std::vector<std::uint32_t> offset, j;
+  std::vector<std::uint32_t> key, by_key;
 };
 
 template <int D>
 class CellList final : public NeighborSearch<D> {
  public:
   explicit CellList(PeriodicBox<D> box = {}) : box_(box) {}
-  /// All pairs closer than `radius` (minimum image on periodic axes), each once: j > i in row i.
-  void find(const std::vector<Vec<D>>& x, double radius, PairIndex& out);
+  /// All pairs closer than `radius` (minimum image on periodic axes), each once: j > i in row i
+  /// (by id, and no pair of two ghosts, when `layout` has ghosts).
+  void find(const std::vector<Vec<D>>& x, double radius, PairIndex& out, const GhostLayout& layout = {});
   void build(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, NeighborList<D>& out) override;
   const PeriodicBox<D>& box() const { return box_; }
 
@@ -33,6 +37,11 @@ class CellList final : public NeighborSearch<D> {
 template <int D>
 void fill_pairs(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, const PeriodicBox<D>& box,
                 const PairIndex& candidates, NeighborList<D>& out);
+
+/// Fills the transpose (lower_*) from the rows, visiting rows in `row_order` (empty: index order), so
+/// that each particle's lower pairs come in that order; deterministic for any thread count.
+template <int D>
+void build_transpose(NeighborList<D>& out, const std::vector<std::uint32_t>& row_order);
 
 /// Brute-force O(N^2) search with the same output, for tests.
 template <int D>

@@ -120,8 +120,5 @@ void fit(V& v, std::size_t n) {
   v.resize(n);
 }
 
-/// Fills the transpose (lower_*) from the rows; deterministic for any thread count.
-template <int D>
-void build_transpose(NeighborList<D>& out);
 
 }  // namespace sim

@@ -32,12 +32,31 @@ inline void counts_to_offsets(std::vector<std::uint32_t>& offset) {
   }
 }
 
+/// The particles a process holds when some are ghost copies of other processes' particles
+/// (sim/parallel): the owned ones first, then the ghosts. Each pair is then kept in the row of its
+/// lower id and every row in ascending id, so a particle's neighbours come in ascending id (its sums
+/// the same bits whichever process holds it, wherever the neighbours sit in the arrays); pairs of
+/// two ghosts are left out (nobody sums over them). Without ghosts the index order is the id order
+/// (particles are never reordered), and the search runs as it always did.
+struct GhostLayout {
+  const std::int64_t* id = nullptr;  ///< the particles' ids (owned ascending, then ghosts ascending)
+  std::size_t owned = 0;             ///< particles [0, owned) are owned, the rest ghosts
+  std::uint64_t version = 0;         ///< changes whenever the set of ghosts changes
+  bool any(std::size_t n) const { return id && owned < n; }
+};
+
 template <int D>
 class NeighborSearch {
  public:
   virtual ~NeighborSearch() = default;
   /// Rebuild `out` for positions x with the given kernel (support radius = kernel.support()).
   virtual void build(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, NeighborList<D>& out) = 0;
+  /// The layout of the next builds (set again whenever the ghosts change; none by default).
+  void set_layout(const GhostLayout& layout) { layout_ = layout; }
+  const GhostLayout& layout() const { return layout_; }
+
+ protected:
+  GhostLayout layout_;
 };
 
 }  // namespace sim

@@ -16,13 +16,16 @@ bool VerletList<D>::moved_too_far(const std::vector<Vec<D>>& x, double half_skin
 template <int D>
 void VerletList<D>::build(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, NeighborList<D>& out) {
   const double support = kernel.support();
-  if (reference_.size() != x.size() || searched_support_ != support || moved_too_far(x, 0.5 * skin_)) {
+  const bool new_layout = this->layout_.version != searched_layout_;
+  if (new_layout || reference_.size() != x.size() || searched_support_ != support ||
+      moved_too_far(x, 0.5 * skin_)) {
     skin_ = skin_fraction_ * support;
     // Minimum image needs the search radius below half of every periodic axis.
     const auto& box = cells_.box();
     for (int a = 0; a < D; ++a)
       if (box.periodic[a]) skin_ = std::min(skin_, std::max(0.0, 0.5 * (box.max[a] - box.min[a]) - support));
-    cells_.find(x, support + skin_, candidates_);
+    cells_.find(x, support + skin_, candidates_, this->layout_);
+    searched_layout_ = this->layout_.version;
     reference_ = x;
     searched_support_ = support;
     ++searches_;

@@ -47,7 +47,12 @@ struct Particles {
   // position, so that reordering or migrating particles carries it along.
   std::vector<V> plate_force;
 
+  /// Ghost copies of other processes' particles, held after the owned ones (sim/parallel): passes
+  /// sum over the owned particles [0, owned()) only; per-particle work may run over all. 0 alone.
+  std::size_t ghosts = 0;
+
   std::size_t size() const { return x.size(); }
+  std::size_t owned() const { return x.size() - ghosts; }
 
   /// Resize the always-present fields to n; optional fields are left to their terms.
   void resize_core(std::size_t n) {
@@ -66,15 +71,28 @@ struct Particles {
     stress.resize(n, Mat3::Zero());
   }
 
+  /// Calls f(name, member) for every array with one value per particle (the optional ones too,
+  /// empty when their term is not in the scene); the flaw lists (CSR) are not among them.
+  template <class F>
+  static void for_each_field(F&& f) {
+    using P = Particles;
+    f("id", &P::id), f("body", &P::body), f("material", &P::material), f("clamped", &P::clamped);
+    f("x", &P::x), f("v", &P::v), f("a", &P::a), f("mass", &P::mass), f("rho", &P::rho);
+    f("drho", &P::drho), f("pressure", &P::pressure), f("sound_speed", &P::sound_speed);
+    f("stress", &P::stress), f("S", &P::S), f("gradient_correction", &P::gradient_correction), f("R", &P::R);
+    f("damage", &P::damage), f("damage_root", &P::damage_root), f("damage_root_rate", &P::damage_root_rate);
+    f("strain_threshold", &P::strain_threshold), f("effective_strain", &P::effective_strain);
+    f("plate_force", &P::plate_force);
+  }
+
   /// Bytes held by all arrays (for the memory report and the "left-out term costs nothing" test).
   std::size_t bytes() const {
     auto b = [](const auto& vec) {
       return vec.capacity() * sizeof(typename std::decay_t<decltype(vec)>::value_type);
     };
-    return b(id) + b(body) + b(material) + b(clamped) + b(x) + b(v) + b(a) + b(mass) + b(rho) + b(drho) +
-           b(pressure) + b(sound_speed) + b(stress) + b(S) + b(gradient_correction) + b(R) + b(damage) +
-           b(damage_root) + b(damage_root_rate) + b(strain_threshold) + b(flaw_begin) + b(flaw_strain) +
-           b(effective_strain) + b(plate_force);
+    std::size_t total = b(flaw_begin) + b(flaw_strain);
+    for_each_field([&](const char*, auto field) { total += b(this->*field); });
+    return total;
   }
 };
 

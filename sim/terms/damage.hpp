@@ -89,11 +89,13 @@ class Damage final : public Term<D> {
     // Volume-weighted mean damage of this state, for the time series (a serial sum: the same
     // answer on any thread count). Derived here, so a rollback or a restart needs nothing kept.
     double vd = 0, v = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < p.owned(); ++i) {
       const double vol = p.mass[i] / p.rho[i];
       vd += vol * p.damage[i];
       v += vol;
     }
+    vd = c.reduce.sum(vd);
+    v = c.reduce.sum(v);
     mean_damage_ = v > 0 ? vd / v : 0;
     ++this->sweeps;
   }

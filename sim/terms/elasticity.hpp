@@ -74,8 +74,9 @@ class Elasticity final : public Term<D> {
     if (!corrected_) return;
     auto& p = c.p;
     const auto& nl = c.pairs;
-    const std::size_t n = p.size();
-    p.gradient_correction.resize(n);
+    // Over the owned particles: a ghost's neighbours are not all here (its owner's B_i is copied).
+    const std::size_t n = p.owned();
+    p.gradient_correction.resize(p.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) p.gradient_correction[i] = gradient_correction(p, nl, i);
   }

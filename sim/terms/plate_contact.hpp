@@ -64,11 +64,14 @@ class PlateContact final : public Term<D> {
     // Serial sums: the same answer whatever the thread count.
     total_force_ = 0;
     total_power_ = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < p.owned(); ++i) {
       total_force_ += force_[i];
       total_power_ += power_[i];
       if (force_[i] > 0) totals_.max_overlap = std::max(totals_.max_overlap, force_[i] / k_);
     }
+    total_force_ = c.reduce.sum(total_force_);
+    total_power_ = c.reduce.sum(total_power_);
+    totals_.max_overlap = c.reduce.max(totals_.max_overlap);
     if (total_force_ > 0 && !totals_.first_contact) totals_.first_contact = c.time;
     min_mass_ = *std::min_element(p.mass.begin(), p.mass.end());
     ++this->sweeps;
@@ -103,7 +106,7 @@ class PlateContact final : public Term<D> {
   std::optional<HealthIssue> health(const StepContext<D>& c, const HealthConfig& h) const override {
     const double bound = h.penetration * c.dx;
     std::size_t worst = 0;
-    for (std::size_t i = 0; i < force_.size(); ++i)
+    for (std::size_t i = 0; i < c.p.owned(); ++i)  // ghosts are their owners' to check
       if (force_[i] > force_[worst]) worst = i;
     if (force_.empty() || !(force_[worst] / k_ > bound)) return std::nullopt;
     const double vn = -c.p.v[worst].dot(normal_);

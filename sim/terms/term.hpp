@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/reduction.hpp"
 #include "sim/io/frame.hpp"
 #include "sim/io/restart_file.hpp"
 #include "sim/kernel/kernels.hpp"
@@ -41,6 +42,8 @@ struct StepContext {
   double dx = 0;    ///< initial particle spacing
   double time = 0;  ///< time of the state being evaluated
   double dt = 0;    ///< step being taken (0 during set-up)
+  /// Sums over particles run over the owned ones [0, p.owned()) and are combined through this.
+  const Reduction& reduce = Reduction::alone();
 };
 
 /// A failed health check found by a term (see Solver::check_health): which check, which particle

@@ -1,0 +1,46 @@
+#pragma once
+// What the solver asks of the processes a run is spread over; a run on one process has none.
+// sim/parallel/mpi_halo.* implements it with MPI. Physics terms never see it: the solver refreshes
+// the ghosts between the passes and combines the terms' per-process values through the Reduction.
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <vector>
+
+#include "sim/core/reduction.hpp"
+#include "sim/particles/particles.hpp"
+
+namespace sim {
+
+/// One per-particle array as raw bytes, for copying owners' values into ghosts.
+struct FieldBytes {
+  std::byte* data;
+  std::size_t size;  ///< bytes per particle
+};
+template <class T>
+FieldBytes bytes_of(std::vector<T>& v) {
+  return {reinterpret_cast<std::byte*>(v.data()), sizeof(T)};
+}
+
+template <int D>
+class Halo : public Reduction {
+ public:
+  /// Keep only this process's share of the particles (each process starts from the same full set,
+  /// made by every process from the scene), then add its ghosts: every other process's particle
+  /// within the kernel support plus the halo's skin of one of this process's particles.
+  virtual void distribute(Particles<D>& p, double support) = 0;
+  /// After a drift: when any particle anywhere has moved more than half the skin since the ghosts
+  /// were chosen, choose them again with their owners' state and return true; otherwise do
+  /// nothing and return false.
+  virtual bool update(Particles<D>& p, double support) = 0;
+  /// Drop the ghosts and choose them again now (after a rollback).
+  virtual void rebuild(Particles<D>& p, double support) = 0;
+  /// Copy the owners' values of these fields into the ghosts.
+  virtual void refresh(std::initializer_list<FieldBytes> fields) = 0;
+  /// True on every process when `failed_here` is true on any (a stop must be taken by all).
+  virtual bool any(bool failed_here) const = 0;
+  /// Changes whenever the set of ghosts changes (GhostLayout::version).
+  virtual std::uint64_t version() const = 0;
+};
+
+}  // namespace sim
