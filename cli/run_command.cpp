@@ -15,6 +15,7 @@
 
 #include "cli/commands.hpp"
 #include "sim/io/output_error.hpp"
+#include "sim/parallel/communicator.hpp"
 #include "sim/run.hpp"
 #include "sim/scene/plausibility.hpp"
 #include "sim/scene/scene_toml.hpp"
@@ -131,6 +132,15 @@ bool check_before_run(const sim::Scene& scene, const RunArgs& a) {
 }
 
 int run_command(const RunArgs& a) {
+  // Under mpirun every process runs this; process 0 alone talks to the user (the others' errors
+  // still reach stderr).
+  const sim::parallel::Communicator world;
+  std::streambuf* const stdout_buffer = std::cout.rdbuf();
+  struct RestoreStdout {
+    std::streambuf* buffer;
+    ~RestoreStdout() { std::cout.rdbuf(buffer); }
+  } restore{stdout_buffer};
+  if (world.rank() != 0) std::cout.rdbuf(nullptr);
   if (a.scene.empty() == a.resume.empty()) {
     std::cerr << "sphfrac run: give either a SCENE or --resume RUN.h5\n";
     return 2;
@@ -152,7 +162,10 @@ int run_command(const RunArgs& a) {
       std::cerr << "sphfrac run: --summary-json " << a.summary_json << ": " << why << "\n";
       return 2;
     }
-  if (a.resume.empty() && !check_before_run(scene, a)) return 2;
+  // The estimate and its refusal on process 0, the answer for all (the scene is the same on each).
+  bool fits = true;
+  if (a.resume.empty() && world.rank() == 0) fits = check_before_run(scene, a);
+  if (world.min(fits ? 1.0 : 0.0) == 0) return 2;
   sim::RunOptions opt;
   opt.checkpoint_every = a.checkpoint_every;
   opt.threads = a.threads;
@@ -161,7 +174,8 @@ int run_command(const RunArgs& a) {
   opt.stop_reason = [] { return std::string(g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM"); };
   opt.overwrite_unfinished = a.overwrite;
   opt.on_note = [](const std::string& note) { std::cerr << "sphfrac run: note: " << note << "\n"; };
-  const bool tty = isatty(fileno(stderr));
+  if (world.size() > 1) opt.processes = &world;
+  const bool tty = isatty(fileno(stderr)) && world.rank() == 0;
   if (tty && !a.quiet) opt.on_progress = print_progress;
   try {
     const sim::RunSummary s = a.resume.empty() ? sim::run_scene(scene, opt) : sim::resume_run(a.resume, opt);
@@ -196,19 +210,22 @@ int run_command(const RunArgs& a) {
         100 * s.health_seconds / std::max(s.step_seconds, 1e-9), s.frame_seconds, 1e3 * per_frame,
         per_frame / std::max(per_step, 1e-12), s.row_seconds, s.checkpoint_seconds);
     std::cout << fmt::format(
-        "  threads: {} of the steps on {} threads, the rest on one ({})\n",
+        "  threads: {} of the steps on {} threads, the rest on one ({}){}\n",
         fmt::format("{:.0f} %", 100.0 * s.parallel_steps / std::max<double>(1, s.steps_made())),
         a.threads > 0 ? a.threads : omp_get_max_threads(),
-        a.threads > 0 ? "--threads" : "measured step by step: the faster count");
+        a.threads > 0 ? "--threads" : "measured step by step: the faster count",
+        world.size() > 1 ? fmt::format(", in each of {} processes (process 0's figures)", world.size())
+                         : std::string());
     if (s.first_contact)
       std::cout << fmt::format(
           "  first plate contact at t = {:.4g} ms; max penetration {:.3g} of the spacing\n",
           *s.first_contact * 1e3, s.max_penetration / s.spacing);
     std::cout << "  output: " << s.h5.string() << " (" << s.frames << " frames), " << s.xdmf.string() << "\n";
-    if (!a.summary_json.empty()) write_summary_json(a.summary_json, scene, s);
+    if (!a.summary_json.empty() && world.rank() == 0) write_summary_json(a.summary_json, scene, s);
     if (s.interrupted) {
       const int sig = g_stop_signal;
-      std::cerr << fmt::format(
+      if (world.rank() == 0)
+        std::cerr << fmt::format(
           "sphfrac run: stopped by {} at t = {:.4g} ms of {:.4g} ms; {} is complete up to there\n",
           sig == SIGINT ? "SIGINT" : "SIGTERM", s.physical_time * 1e3, s.end_time * 1e3, s.h5.string());
       return 128 + sig;

@@ -138,7 +138,7 @@ std::vector<std::unique_ptr<Term<D>>> make_terms(const Scene& scene, const Parti
 }
 
 template <int D>
-std::unique_ptr<Solver<D>> build_solver(const Scene& scene) {
+std::unique_ptr<Solver<D>> build_solver(const Scene& scene, std::unique_ptr<Halo<D>> halo) {
   Particles<D> p = make_particles<D>(scene);
   SolverSetup<D> setup;
   setup.kernel = Kernel<D>::make(scene.kernel, scene.smoothing_factor * scene.spacing);
@@ -154,14 +154,18 @@ std::unique_ptr<Solver<D>> build_solver(const Scene& scene) {
   }
   auto terms = make_terms<D>(scene, p);
   auto search = std::make_unique<VerletList<D>>(setup.box);
-  return std::make_unique<Solver<D>>(std::move(p), std::move(setup), std::move(terms), std::move(search));
+  if (halo && setup.box.any())
+    throw std::invalid_argument(
+        "a periodic domain cannot be spread over several processes yet (run it without mpirun)");
+  return std::make_unique<Solver<D>>(std::move(p), std::move(setup), std::move(terms), std::move(search),
+                                     std::move(halo));
 }
 
 template Particles<2> make_particles<2>(const Scene&);
 template Particles<3> make_particles<3>(const Scene&);
 template std::vector<std::unique_ptr<Term<2>>> make_terms<2>(const Scene&, const Particles<2>&);
 template std::vector<std::unique_ptr<Term<3>>> make_terms<3>(const Scene&, const Particles<3>&);
-template std::unique_ptr<Solver<2>> build_solver<2>(const Scene&);
-template std::unique_ptr<Solver<3>> build_solver<3>(const Scene&);
+template std::unique_ptr<Solver<2>> build_solver<2>(const Scene&, std::unique_ptr<Halo<2>>);
+template std::unique_ptr<Solver<3>> build_solver<3>(const Scene&, std::unique_ptr<Halo<3>>);
 
 }  // namespace sim

@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
 
 #include "sim/build.hpp"
+#include "sim/parallel/communicator.hpp"
 #include "sim/build_id.hpp"  // generated at build time (sim/build_id.cmake): SPHFRAC_GIT_COMMIT
 #include "sim/io/durable_file.hpp"
 #include "sim/io/frame_builder.hpp"
@@ -18,6 +20,8 @@
 #include "sim/io/run_layout.hpp"
 #include "sim/io/run_lock.hpp"
 #include "sim/io/run_writer.hpp"
+#include "sim/parallel/gathered_frame.hpp"
+#include "sim/parallel/mpi_halo.hpp"
 #include "sim/scene/scene_toml.hpp"
 #include "sim/terms/plate_contact.hpp"
 
@@ -131,7 +135,12 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     return std::chrono::duration<double>(clock::now() - t0).count();
   };
   const std::filesystem::path h5 = run_file_of(scene);
-  auto solver = build_solver<D>(scene);
+  std::unique_ptr<Halo<D>> spread;
+  if (opt.processes && opt.processes->size() > 1)
+    spread = std::make_unique<parallel::MpiHalo<D>>(*opt.processes);
+  const Processes* processes = spread.get();
+  const bool writes = !processes || processes->root();  // process 0 writes the files
+  auto solver = build_solver<D>(scene, std::move(spread));
   LoopState loop;
   io::PendingRows rows;
   if (resume) {
@@ -161,14 +170,15 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   const auto parts_at_setup = solver->time_by_part();
   const double health_at_setup = solver->health_seconds();
 
-  std::filesystem::create_directories(scene.output.dir);
+  if (writes) std::filesystem::create_directories(scene.output.dir);
   io::RunInfo info{
       scene.toml_text,  scene.source,           D, scene.spacing, solver->setup().kernel.h, scene.seed,
       version_string(), solver->limiter_names()};
   // Only now, with the restart data checked: frames written after the checkpoint are removed.
-  io::RunWriter writer =
-      resume ? io::RunWriter::reopen(h5, static_cast<std::size_t>(loop.frames), std::move(rows))
-             : io::RunWriter(h5, info);
+  std::optional<io::RunWriter> writer;
+  if (writes)
+    writer.emplace(resume ? io::RunWriter::reopen(h5, static_cast<std::size_t>(loop.frames), std::move(rows))
+                          : io::RunWriter(h5, info));
   const double setup_seconds = seconds_since(wall0);
 
   // Frame schedule: start, every `every`, end; `times` count from first contact when a plate is on.
@@ -187,7 +197,8 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   RunSummary s;
   s.steps_at_start = solver->steps();  // a resumed run's earlier steps (0 for a new run)
   s.setup_seconds = setup_seconds;
-  s.particles = solver->particles().size();
+  s.particles = static_cast<std::size_t>(
+      processes ? processes->sum(static_cast<double>(solver->particles().owned())) : solver->particles().size());
   s.initial_energy = solver->initial_energy();
   s.min_dt = std::numeric_limits<double>::infinity();
   StepInfo last{0, "none"};
@@ -195,15 +206,17 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   // costs less than a few steps).
   auto write_row = [&]() {
     const auto t0 = clock::now();
-    auto row = solver->diagnostics(last);
+    auto row = solver->diagnostics(last);  // on every process: its sums are collective
     row.insert(row.begin() + 1, {"time_since_contact", solver->time() - contact_time()});
-    writer.append_timeseries(row);
+    if (writer) writer->append_timeseries(row);
     s.row_seconds += seconds_since(t0);
   };
   double last_frame_time = -1;
   auto write_frame = [&]() {
     const auto t0 = clock::now();
-    writer.write_frame(io::make_frame<D>(*solver, scene.output.fields, solver->time() - contact_time()));
+    io::Frame frame = io::make_frame<D>(*solver, scene.output.fields, solver->time() - contact_time());
+    if (processes) frame = gathered(*processes, std::move(frame));
+    if (writer) writer->write_frame(frame);
     ++s.frames;
     last_frame_time = solver->time();
     s.frame_seconds += seconds_since(t0);
@@ -213,7 +226,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     const auto t0 = clock::now();
     end.time = solver->time();
     end.step = solver->steps();
-    writer.finish(end);
+    if (writer) writer->finish(end);
     s.frame_seconds += seconds_since(t0);
   };
   // Restart data: the solver's state and this loop's own (frames written, step statistics). A
@@ -229,7 +242,8 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     } timed{s.checkpoint_seconds};
     try {
       io::RestartState st;
-      solver->save_state(st);
+      solver->save_state(st);  // collective: gathered at process 0
+      if (!writer) return;
       st.strings["run.version"] = version_string();
       st.scalars["run.frames"] = s.frames;
       st.scalars["run.last_frame_time"] = last_frame_time;
@@ -237,7 +251,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
       st.strings["run.min_dt_limiter"] = s.min_dt_limiter;
       for (const auto& [name, n] : s.limiter_steps)
         st.scalars["run.limiter_steps." + name] = static_cast<double>(n);
-      save_rows(writer.pending_rows(), st);
+      save_rows(writer->pending_rows(), st);
       io::write_restart(h5, st, scene.toml_text, scene.source);
     } catch (const io::OutputError& e) {
       spdlog::warn("restart data not written ({}); the run goes on", e.what());
@@ -265,7 +279,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
           s.step_seconds += seconds_since(step0);
           if (solver->time() > last_frame_time) write_frame();  // the last good state, never the bad one
           // Resuming would meet the same failure (the run is deterministic): no restart data.
-          io::remove_durably(io::restart_path(h5));
+          if (writes) io::remove_durably(io::restart_path(h5));
           finish_writer({"stopped", e.check, e.what()});
         }))
       break;
@@ -280,7 +294,10 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     const bool row_due = solver->steps() % std::max(1, scene.output.timeseries_every) == 0 || at_target;
     if (row_due) write_row();
     if (at_target) write_frame();
-    if (opt.stop_requested && opt.stop_requested()) {  // asked to stop: end with the state reached
+    // Asked to stop (a signal reaches the processes at different steps: they stop together).
+    bool stop = opt.stop_requested && opt.stop_requested();
+    if (processes) stop = processes->any(stop);
+    if (stop) {  // end with the state reached
       // Restart data first, so that the extra row and frame below (the state reached, for the
       // user) are not in it and a resumed run ends as the uninterrupted one, bit for bit.
       checkpoint();
@@ -290,10 +307,11 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
       s.interrupted = true;
       break;
     }
-    if (opt.checkpoint_every >= 0 &&
-        std::chrono::duration<double>(clock::now() - last_checkpoint).count() >= opt.checkpoint_every)
-      checkpoint();
-    if (opt.on_progress &&
+    bool checkpoint_due = opt.checkpoint_every >= 0 &&
+        std::chrono::duration<double>(clock::now() - last_checkpoint).count() >= opt.checkpoint_every;
+    if (processes) checkpoint_due = processes->any(checkpoint_due);  // process clocks differ
+    if (checkpoint_due) checkpoint();
+    if (opt.on_progress && writes &&
         std::chrono::duration<double>(clock::now() - last_report).count() > opt.progress_interval) {
       last_report = clock::now();
       opt.on_progress({solver->time(), scene.time.end, solver->steps(),
@@ -301,12 +319,14 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     }
   }
   if (!s.stopped && !s.interrupted) {
-    io::remove_durably(io::restart_path(h5));  // complete: nothing to resume
+    if (writes) io::remove_durably(io::restart_path(h5));  // complete: nothing to resume
     finish_writer({"completed", "", ""});
   }
   const auto final_row = solver->diagnostics(last);
-  s.h5 = writer.h5_path();
-  s.xdmf = writer.xdmf_path();
+  if (writer) {
+    s.h5 = writer->h5_path();
+    s.xdmf = writer->xdmf_path();
+  }
   s.steps = solver->steps();
   s.physical_time = solver->time();
   s.end_time = scene.time.end;
@@ -328,23 +348,44 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
 
 }  // namespace
 
+namespace {
+/// Runs `checks` on process 0 only (they touch the output: lock, restart data) and ends every
+/// process with its error when they fail, so that no process waits for one that gave up.
+template <class Checks>
+void on_process_0(const RunOptions& options, Checks&& checks) {
+  const bool root = !options.processes || options.processes->rank() == 0;
+  std::exception_ptr failed;
+  if (root) try {
+      checks();
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  const bool everyone_ok = !options.processes || options.processes->min(failed ? 0.0 : 1.0) > 0;
+  if (failed) std::rethrow_exception(failed);
+  if (!everyone_ok) throw std::runtime_error("process 0 could not start the run (its error is above)");
+}
+}  // namespace
+
 RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   const std::filesystem::path h5 = run_file_of(scene);
-  std::filesystem::create_directories(scene.output.dir);
-  const io::RunLock lock = io::RunLock::acquire(h5, options.on_note);  // before any work
-  const auto restart = io::restart_path(h5);
-  if (std::filesystem::exists(restart)) {
-    if (!options.overwrite_unfinished)
-      throw io::OutputError(
-          restart, fmt::format("it holds the restart data of an unfinished run; continue that run with "
-                               "`sphfrac run --resume {}`, or start again with --overwrite (which "
-                               "deletes it)",
-                               h5.string()));
-    io::remove_durably(restart);
-  }
-  if (options.on_note && std::filesystem::exists(h5))
-    options.on_note(
-        fmt::format("replacing the earlier run in {} (its frames, time series and index)", h5.string()));
+  std::optional<io::RunLock> lock;
+  on_process_0(options, [&] {
+    std::filesystem::create_directories(scene.output.dir);
+    lock.emplace(io::RunLock::acquire(h5, options.on_note));  // before any work
+    const auto restart = io::restart_path(h5);
+    if (std::filesystem::exists(restart)) {
+      if (!options.overwrite_unfinished)
+        throw io::OutputError(
+            restart, fmt::format("it holds the restart data of an unfinished run; continue that run with "
+                                 "`sphfrac run --resume {}`, or start again with --overwrite (which "
+                                 "deletes it)",
+                                 h5.string()));
+      io::remove_durably(restart);
+    }
+    if (options.on_note && std::filesystem::exists(h5))
+      options.on_note(
+          fmt::format("replacing the earlier run in {} (its frames, time series and index)", h5.string()));
+  });
   return scene.dimension == 3 ? run<3>(scene, options, nullptr) : run<2>(scene, options, nullptr);
 }
 
@@ -353,8 +394,9 @@ RunSummary resume_run(const std::filesystem::path& run_h5, const RunOptions& opt
     throw io::RestartError(run_h5,
                            "the run file is missing (no such file): give the RUN.h5 that `sphfrac run` "
                            "printed as its output");
-  const io::RunLock lock = io::RunLock::acquire(run_h5, options.on_note);  // before any work
-  const io::RestartState state = io::read_restart(run_h5);
+  std::optional<io::RunLock> lock;
+  on_process_0(options, [&] { lock.emplace(io::RunLock::acquire(run_h5, options.on_note)); });  // before any work
+  const io::RestartState state = io::read_restart(run_h5);  // every process reads it
   Scene scene;
   try {
     // The resolved scene the run started with; the output stays where the run file is now.

@@ -11,6 +11,10 @@
 
 #include "sim/scene/scene.hpp"
 
+namespace sim::parallel {
+class Communicator;
+}
+
 namespace sim {
 
 struct RunProgress {
@@ -44,6 +48,10 @@ struct RunOptions {
   /// One-line notes for the user, told when they happen (a replaced earlier run, a lock taken
   /// over from a process that no longer runs).
   std::function<void(const std::string&)> on_note;
+  /// The processes the run is spread over (started by mpirun; null or one process: this one does
+  /// everything). Every process runs the loop; process 0 alone writes the files, locks the output
+  /// and reports.
+  const parallel::Communicator* processes = nullptr;
 };
 
 /// Why a run stopped early: the SolverError's fields (see sim/solver.hpp).

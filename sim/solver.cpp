@@ -307,39 +307,65 @@ constexpr std::size_t components() {
 
 template <int D>
 void Solver<D>::save_state(io::RestartState& s) const {
-  if (halo_) throw std::logic_error("restart data of a run spread over several processes is not written yet");
-  for_each_state_field<D>(
-      [&](const char* name, auto field) { s.arrays[std::string("particles.") + name] = flatten(p_.*field); });
+  // Spread over processes, the arrays are gathered in id order at process 0 (the one that writes):
+  // the same restart data as a run alone, so a run resumes on any number of processes.
+  const std::size_t owned = p_.owned();
+  for_each_state_field<D>([&](const char* name, auto field) {
+    using T = typename std::decay_t<decltype(p_.*field)>::value_type;
+    std::vector<double> values = flatten(p_.*field);
+    if (halo_ && !(p_.*field).empty()) {
+      values.resize(owned * components<T>());
+      values = halo_->gather_by_id(std::vector<std::int64_t>(p_.id.begin(), p_.id.begin() + owned), values,
+                                   components<T>());
+    }
+    s.arrays[std::string("particles.") + name] = std::move(values);
+  });
   s.scalars["solver.time"] = time_;
   s.scalars["solver.last_dt"] = last_dt_;
   s.scalars["solver.steps"] = static_cast<double>(steps_);
   s.scalars["solver.dt0"] = dt0_;
-  s.scalars["solver.particles"] = static_cast<double>(p_.size());
+  s.scalars["solver.particles"] = reduce().sum(static_cast<double>(owned));
   for (const auto& t : terms_) t->save_state(s);
 }
 
 template <int D>
 void Solver<D>::load_state(const io::RestartState& s) {
-  if (halo_) throw std::logic_error("resuming a run spread over several processes is not supported yet");
   auto scalar = [&](const std::string& key) {
     const auto it = s.scalars.find(key);
     if (it == s.scalars.end()) throw std::invalid_argument("missing value " + key);
     return it->second;
   };
-  if (scalar("solver.particles") != static_cast<double>(p_.size()))
-    throw std::invalid_argument(
-        fmt::format("{} particles saved, the scene makes {}", scalar("solver.particles"), p_.size()));
+  // Every process reads the whole set (in id order) and takes its own particles' values.
+  const std::size_t owned = p_.owned();
+  const double total = reduce().sum(static_cast<double>(owned));
+  if (scalar("solver.particles") != total)
+    throw std::invalid_argument(fmt::format("{} particles saved, the scene makes {}", scalar("solver.particles"), total));
   for_each_state_field<D>([&](const char* name, auto field) {
     auto& v = p_.*field;
     using T = typename std::decay_t<decltype(v)>::value_type;
     const auto it = s.arrays.find(std::string("particles.") + name);
-    const std::size_t expected = v.size() * components<T>();
+    const std::size_t expected = v.empty() ? 0 : static_cast<std::size_t>(total) * components<T>();
     const std::size_t got = it == s.arrays.end() ? 0 : it->second.size();
     if (got != expected)
       throw std::invalid_argument(
           fmt::format("field {} has {} values, the scene needs {}", name, got, expected));
-    if (expected) unflatten(it->second, v);
+    if (!expected) return;
+    if (halo_) {
+      v.resize(owned);
+      unflatten(Halo<D>::pick_by_id(std::vector<std::int64_t>(p_.id.begin(), p_.id.begin() + owned),
+                                    it->second, components<T>()),
+                v);
+    } else {
+      unflatten(it->second, v);
+    }
   });
+  if (halo_) {  // ghosts with the loaded state, from their owners
+    Particles<D>::for_each_field([&](const char*, auto field) {
+      if (!(p_.*field).empty()) (p_.*field).resize(owned);
+    });
+    p_.ghosts = 0;
+    halo_->rebuild(p_, setup_.kernel.support());
+  }
   const double time = scalar("solver.time"), last_dt = scalar("solver.last_dt"),
                steps = scalar("solver.steps"), dt0 = scalar("solver.dt0");
   if (!(time >= 0) || !(last_dt >= 0) || !(dt0 >= 0) || !(steps >= 0 && steps <= 9.0e15) ||

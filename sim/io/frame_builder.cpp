@@ -68,6 +68,9 @@ Frame make_frame(const Solver<D>& solver, const std::vector<std::string>& fields
     fr.fields.push_back(scalar_field("effective_strain", p.effective_strain));
   if (want("body")) fr.fields.push_back(scalar_field("body", p.body));
   if (want("material")) fr.fields.push_back(scalar_field("material", p.material));
+  // Ghost copies of other processes' particles are their owners' to write.
+  fr.id.resize(p.owned());
+  for (auto& f : fr.fields) f.data.resize(p.owned() * f.components);
   return fr;
 }
 

@@ -22,8 +22,31 @@ FieldBytes bytes_of(std::vector<T>& v) {
   return {reinterpret_cast<std::byte*>(v.data()), sizeof(T)};
 }
 
+/// The processes of a run as the solver and the run loop see them: reductions, a shared stop, and
+/// gathering per-particle values to the process that writes the files.
+class Processes : public Reduction {
+ public:
+  /// True on every process when `failed_here` is true on any (a stop must be taken by all).
+  virtual bool any(bool failed_here) const = 0;
+  /// The values (`components` per particle) of every process's particles, in id order (particle
+  /// id k's at k * components), at process 0; empty elsewhere. Collective.
+  virtual std::vector<double> gather_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& values,
+                                           std::size_t components) const = 0;
+  /// Of values over all particles in id order (as gather_by_id makes them), those of ids.
+  static std::vector<double> pick_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& all,
+                                        std::size_t components) {
+    std::vector<double> out;
+    out.reserve(ids.size() * components);
+    for (std::int64_t id : ids)
+      out.insert(out.end(), all.begin() + id * components, all.begin() + (id + 1) * components);
+    return out;
+  }
+  /// Process 0 of the run (the one that writes its files).
+  virtual bool root() const = 0;
+};
+
 template <int D>
-class Halo : public Reduction {
+class Halo : public Processes {
  public:
   /// Keep only this process's share of the particles (each process starts from the same full set,
   /// made by every process from the scene), then add its ghosts: every other process's particle
@@ -37,8 +60,6 @@ class Halo : public Reduction {
   virtual void rebuild(Particles<D>& p, double support) = 0;
   /// Copy the owners' values of these fields into the ghosts.
   virtual void refresh(std::initializer_list<FieldBytes> fields) = 0;
-  /// True on every process when `failed_here` is true on any (a stop must be taken by all).
-  virtual bool any(bool failed_here) const = 0;
   /// Changes whenever the set of ghosts changes (GhostLayout::version).
   virtual std::uint64_t version() const = 0;
 };

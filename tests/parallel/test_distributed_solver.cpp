@@ -1,0 +1,122 @@
+// A run spread over the processes gives, bit for bit, the state of the same run on one process:
+// each process runs the scene both ways (alone, and as its share with ghosts through MpiHalo), and
+// rank 0 compares every particle's state, gathered by id, with its own run alone.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "sim/build.hpp"
+#include "sim/parallel/communicator.hpp"
+#include "sim/parallel/mpi_halo.hpp"
+#include "sim/scene/scene_toml.hpp"
+
+namespace {
+
+using sim::parallel::Communicator;
+
+/// The paper disc, every term of the paper on, at about 600 particles (a few seconds a run).
+std::string disc_scene() {
+  return R"(
+target_count = 600
+kernel = "wendland_c2"
+smoothing_factor = 1.5
+terms = ["continuity", "elasticity", "artificial_viscosity", "artificial_stress", "damage", "plate_contact"]
+[materials.sandstone]
+density = 2300.0
+bulk_modulus = 12.2e9
+shear_modulus = 2.67e9
+[materials.sandstone.flaws]
+k = 1.0e22
+m = 9.0
+k_unit = "cm^-3"
+mode = "weibull"
+volume_rule_2d = "dx^3"
+[[bodies]]
+material = "sandstone"
+shape = "disc"
+center = [0.0, 0.05005]
+radius = 0.05
+lattice = "rings"
+velocity = [0.0, -100.0]
+[artificial_viscosity]
+alpha = 1.0
+beta = 1.0
+[artificial_stress]
+epsilon = 0.3
+n = 4.0
+[damage]
+crack_speed_factor = 0.4
+[plate]
+point = [0.0, 0.0]
+normal = [0.0, 1.0]
+[time]
+end = 1.0e-3
+)";
+}
+
+/// One record per owned particle: id, then x, v, rho, damage, S (the state a frame shows).
+template <int D>
+std::vector<std::byte> owned_state(const sim::Particles<D>& p) {
+  std::vector<std::byte> out;
+  auto put = [&](const auto& value) {
+    const auto* b = reinterpret_cast<const std::byte*>(&value);
+    out.insert(out.end(), b, b + sizeof(value));
+  };
+  for (std::size_t i = 0; i < p.owned(); ++i) {
+    put(p.id[i]), put(p.x[i]), put(p.v[i]), put(p.rho[i]), put(p.damage[i]), put(p.S[i]);
+  }
+  return out;
+}
+constexpr std::size_t kRecord2 = sizeof(std::int64_t) + 2 * sizeof(sim::Vec<2>) + 2 * sizeof(double) +
+                                 sizeof(sim::Mat3);
+
+/// The gathered records sorted by id, as one byte string.
+std::vector<std::byte> by_id(const std::vector<std::byte>& records, std::size_t record) {
+  std::vector<std::pair<std::int64_t, std::size_t>> order;
+  for (std::size_t at = 0; at + record <= records.size(); at += record) {
+    std::int64_t id;
+    std::memcpy(&id, records.data() + at, sizeof(id));
+    order.emplace_back(id, at);
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<std::byte> out;
+  for (const auto& [id, at] : order) out.insert(out.end(), records.begin() + at, records.begin() + at + record);
+  return out;
+}
+
+TEST(DistributedSolver, PaperDiscOnSeveralProcessesIsBitIdenticalToOne) {
+  const Communicator comm;
+  const sim::Scene scene = sim::parse_scene(disc_scene(), "disc.toml");
+  // Through first contact, damage growth and a few ghost reselections.
+  const int steps = 150;
+  auto alone = sim::build_solver<2>(scene);
+  auto halo = std::make_unique<sim::parallel::MpiHalo<2>>(comm);
+  const auto* halo_view = halo.get();
+  auto spread = sim::build_solver<2>(scene, std::move(halo));
+  for (int s = 0; s < steps; ++s) {
+    const auto a = alone->step();
+    const auto b = spread->step();
+    ASSERT_EQ(a.dt, b.dt) << "step " << s;  // the global minimum: the same bits
+    ASSERT_EQ(a.limiter, b.limiter);
+  }
+  if (comm.size() > 1) {
+    EXPECT_GT(spread->particles().ghosts, 0u);
+    EXPECT_LT(spread->particles().owned(), alone->particles().size());
+    EXPECT_GE(halo_view->selections(), 1);
+  }
+  const auto gathered = comm.gather_to_root(owned_state(spread->particles()));
+  if (comm.rank() == 0) {
+    const auto reference = owned_state(alone->particles());
+    ASSERT_EQ(gathered.size(), reference.size()) << "particles lost or duplicated";
+    const auto got = by_id(gathered, kRecord2), want = by_id(reference, kRecord2);
+    std::size_t differing = 0;
+    for (std::size_t at = 0; at < got.size(); at += kRecord2)
+      differing += std::memcmp(got.data() + at, want.data() + at, kRecord2) != 0;
+    EXPECT_EQ(differing, 0u) << "of " << got.size() / kRecord2 << " particles";
+  }
+  // The run's totals agree to round-off (sums of the processes' sums).
+  const double e_alone = alone->energies().total(), e_spread = spread->energies().total();
+  EXPECT_NEAR(e_spread, e_alone, 1e-12 * std::abs(e_alone));
+}
+
+}  // namespace
