@@ -28,7 +28,24 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+# MPI (issue 15): OpenMPI from Debian. A plain `sphfrac run` never initialises it
+# (sim/parallel/communicator.hpp).
+find_package(MPI REQUIRED COMPONENTS C CXX)
+# The C API only, in every file that sees mpi.h (parallel HDF5's headers include it too): OpenMPI's
+# deprecated C++ bindings would otherwise be compiled in and need libmpi_cxx.
+add_compile_definitions(OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+# Zoltan's own CMake config (libtrilinos-zoltan-dev); its target names libptscotch.so and friends,
+# which only libptscotch-dev installs (scripts/install-deps.sh).
+find_package(Zoltan CONFIG REQUIRED)
+# The OpenMPI build of HDF5 (libhdf5-openmpi-dev, found through h5pcc), so that frames can later
+# be written collectively; it reads and writes the same files as the serial library.
+set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "sphfrac needs the parallel (OpenMPI) HDF5: apt-get install libhdf5-openmpi-dev")
+endif()
+# The parallel H5public.h includes mpi.h, which FindHDF5 (reading h5pcc) does not pass on.
+target_link_libraries(hdf5::hdf5 INTERFACE MPI::MPI_C)
 find_package(CGAL REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)

@@ -6,6 +6,10 @@ target_link_libraries(sphfrac_sim PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog O
                       PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 nlohmann_json::nlohmann_json PkgConfig::PLPLOT
                              CGAL::CGAL)  # CGAL only in sim/geometry/{outlines,mesh_shape}.cpp
 target_compile_definitions(sphfrac_sim PUBLIC SPDLOG_FMT_EXTERNAL)
+# MPI's C API (its C++ bindings are deprecated) and Zoltan: included only by
+# sim/parallel/{communicator,partition}.cpp, hence PRIVATE.
+target_link_libraries(sphfrac_sim PRIVATE MPI::MPI_C trilinos_zoltan)
+target_include_directories(sphfrac_sim SYSTEM PRIVATE ${Zoltan_INCLUDE_DIRS})
 
 # The commit goes into every output file so results can be traced (sim/build_id.cmake, at every
 # build). A native build rounds differently (FMA): its files and restart data say so ("+native"),
