@@ -52,3 +52,26 @@ if(SPHFRAC_PVBATCH)
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(paraview_reads_the_xdmf PROPERTIES LABELS paraview TIMEOUT 300)
 endif()
+
+# The parallel module (sim/parallel/) on several processes: one program, started by mpirun on N
+# ranks or alone (the one-rank fallback). OpenMPI refuses to run as root without the flag, and the
+# 2 cores here need --oversubscribe for 3 and 4 ranks.
+file(GLOB PARALLEL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
+add_executable(sphfrac_parallel_tests ${PARALLEL_TEST_SOURCES})
+target_include_directories(sphfrac_parallel_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphfrac_parallel_tests PRIVATE sphfrac_sim GTest::gtest)
+add_test(NAME parallel_one_rank COMMAND sphfrac_parallel_tests)
+set_tests_properties(parallel_one_rank PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
+foreach(ranks 2 3 4)
+  add_test(NAME parallel_${ranks}_ranks
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe --allow-run-as-root
+                   ${MPIEXEC_PREFLAGS} $<TARGET_FILE:sphfrac_parallel_tests> ${MPIEXEC_POSTFLAGS})
+  # Two ranks in the default suite (and so in CI and under ASan); 3 and 4: `ctest -L mpi`.
+  if(ranks EQUAL 2)
+    set(parallel_labels "unit;mpi")
+  else()
+    set(parallel_labels mpi)
+  endif()
+  set_tests_properties(parallel_${ranks}_ranks PROPERTIES LABELS "${parallel_labels}" TIMEOUT 300
+                       ENVIRONMENT OMP_NUM_THREADS=1)
+endforeach()
