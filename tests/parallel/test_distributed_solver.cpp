@@ -88,7 +88,7 @@ TEST(DistributedSolver, PaperDiscOnSeveralProcessesIsBitIdenticalToOne) {
   const Communicator comm;
   const sim::Scene scene = sim::parse_scene(disc_scene(), "disc.toml");
   // Through first contact, damage growth and a few ghost reselections.
-  const int steps = 150;
+  const int steps = 400;
   auto alone = sim::build_solver<2>(scene);
   auto halo = std::make_unique<sim::parallel::MpiHalo<2>>(comm);
   const auto* halo_view = halo.get();
