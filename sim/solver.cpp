@@ -570,9 +570,8 @@ Energies Solver<D>::energies() const {
   // Also called between steps (diagnostics): on the tuner's count too, or a one-thread run would
   // wake, and spin, the second thread once a step.
   const ScopedThreads threads(tuner_.threads());
-  // Each particle's terms on the step's threads, then the sums in particle order on one: the same
-  // additions in the same order whatever the thread count. Spread over processes, the run's sums
-  // are sums of each process's (these diagnostics then round differently; the state does not).
+  // Each particle's terms on the step's threads, then exact sums: the same bits whatever the
+  // thread count or the spread over processes.
   const std::size_t n = p_.owned();
   energy_terms_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
@@ -588,15 +587,16 @@ Energies Solver<D>::energies() const {
     t[1] = p_.mass[i] * m.volumetric_energy(pc);
     t[2] = m.shear > 0 ? p_.mass[i] / p_.rho[i] * (dev.array() * dev.array()).sum() / (4.0 * m.shear) : 0.0;
   }
-  Energies e;
+  ExactSum kinetic, elastic;
   for (std::size_t i = 0; i < n; ++i) {
     const auto& t = energy_terms_[i];
-    e.kinetic += t[0];
-    e.elastic += t[1];
-    e.elastic += t[2];  // + 0.0 where there is no shear modulus: the sum is unchanged
+    kinetic.add(t[0]);
+    elastic.add(t[1]);
+    elastic.add(t[2]);
   }
-  e.kinetic = reduce().sum(e.kinetic);
-  e.elastic = reduce().sum(e.elastic);
+  Energies e;
+  e.kinetic = reduce().sum(kinetic).value();
+  e.elastic = reduce().sum(elastic).value();
   energies_ = e;
   energies_version_ = state_version_;
   return e;
@@ -604,9 +604,13 @@ Energies Solver<D>::energies() const {
 
 template <int D>
 Vec<D> Solver<D>::momentum() const {
-  Vec<D> mom = Vec<D>::Zero();
-  for (std::size_t i = 0; i < p_.owned(); ++i) mom += p_.mass[i] * synchronized_velocity(i);
-  for (int a = 0; a < D; ++a) mom[a] = reduce().sum(mom[a]);
+  std::array<ExactSum, D> sum;
+  for (std::size_t i = 0; i < p_.owned(); ++i) {
+    const Vec<D> m = p_.mass[i] * synchronized_velocity(i);
+    for (int a = 0; a < D; ++a) sum[a].add(m[a]);
+  }
+  Vec<D> mom;
+  for (int a = 0; a < D; ++a) mom[a] = reduce().sum(sum[a]).value();
   return mom;
 }
 

@@ -20,7 +20,7 @@ void append_bytes(std::vector<std::byte>& out, const T& value) {
 template <class T>
 T read_bytes(const std::byte*& in) {
   T value;
-  std::memcpy(&value, in, sizeof(T));
+  std::memcpy(static_cast<void*>(&value), in, sizeof(T));
   in += sizeof(T);
   return value;
 }
@@ -52,6 +52,20 @@ double MpiHalo<D>::sum(double local) const {
   for (const auto& b : comm_.allgather(mine)) {
     const std::byte* in = b.data();
     total += read_bytes<double>(in);
+  }
+  return total;
+}
+
+template <int D>
+ExactSum MpiHalo<D>::sum(const ExactSum& local) const {
+  std::vector<std::byte> mine;
+  append_bytes(mine, local.digits());
+  append_bytes(mine, local.special());
+  ExactSum total;
+  for (const auto& b : comm_.allgather(mine)) {
+    const std::byte* in = b.data();
+    const auto digits = read_bytes<ExactSum::Digits>(in);
+    total += ExactSum::from(digits, read_bytes<double>(in));
   }
   return total;
 }

@@ -86,17 +86,16 @@ class Damage final : public Term<D> {
       rate_max = std::max(rate_max, rate);
     }
     rate_max_ = rate_max;
-    // Volume-weighted mean damage of this state, for the time series (a serial sum: the same
-    // answer on any thread count). Derived here, so a rollback or a restart needs nothing kept.
-    double vd = 0, v = 0;
+    // Volume-weighted mean damage of this state, for the time series (exact sums: the same answer
+    // on any thread or process count). Derived here, so a rollback or a restart needs nothing kept.
+    ExactSum vd, v;
     for (std::size_t i = 0; i < p.owned(); ++i) {
       const double vol = p.mass[i] / p.rho[i];
-      vd += vol * p.damage[i];
-      v += vol;
+      vd.add(vol * p.damage[i]);
+      v.add(vol);
     }
-    vd = c.reduce.sum(vd);
-    v = c.reduce.sum(v);
-    mean_damage_ = v > 0 ? vd / v : 0;
+    const double volume = c.reduce.sum(v).value();
+    mean_damage_ = volume > 0 ? c.reduce.sum(vd).value() / volume : 0;
     ++this->sweeps;
   }
 

@@ -61,16 +61,14 @@ class PlateContact final : public Term<D> {
       power_[i] = 0.5 * (previous[i] + f).dot(p.v[i]);
       previous[i] = f;
     }
-    // Serial sums: the same answer whatever the thread count.
-    total_force_ = 0;
-    total_power_ = 0;
+    ExactSum force, power;  // exact: the same totals on any thread or process count
     for (std::size_t i = 0; i < p.owned(); ++i) {
-      total_force_ += force_[i];
-      total_power_ += power_[i];
+      force.add(force_[i]);
+      power.add(power_[i]);
       if (force_[i] > 0) totals_.max_overlap = std::max(totals_.max_overlap, force_[i] / k_);
     }
-    total_force_ = c.reduce.sum(total_force_);
-    total_power_ = c.reduce.sum(total_power_);
+    total_force_ = c.reduce.sum(force).value();
+    total_power_ = c.reduce.sum(power).value();
     totals_.max_overlap = c.reduce.max(totals_.max_overlap);
     if (total_force_ > 0 && !totals_.first_contact) totals_.first_contact = c.time;
     min_mass_ = *std::min_element(p.mass.begin(), p.mass.end());

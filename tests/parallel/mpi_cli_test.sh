@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# `sphfrac run` under mpirun against the run alone, through the command line (ctest, tests/CMakeLists.txt):
+#   same RANKS...   the paper disc (every paper term, 600 particles, 0.1 ms) on each rank count:
+#                   every frame h5diff-equal to the run alone
+#   sphere RANKS... the same for a small 3D sphere
+#   resume          a run on 2 processes stopped by SIGTERM, resumed on 3, and one on 3 stopped and
+#                   resumed alone: final frames equal to the uninterrupted run
+#   kill            kill -9 of one process of a 2-process run: the run ends with a message, the
+#                   restart data is intact, and resuming on 1 process ends as the uninterrupted run
+# Usage: mpi_cli_test.sh SPHFRAC MPIEXEC SOURCE_DIR MODE [RANKS...]
+set -euo pipefail
+SPHFRAC=$1 MPIEXEC=$2 SRC=$3 MODE=$4
+shift 4
+WORK=$(mktemp -d /tmp/sphfrac-mpi-cli.XXXXXX)
+trap 'rm -rf "$WORK"' EXIT
+export OMP_NUM_THREADS=1
+MPI=("$MPIEXEC" --oversubscribe --allow-run-as-root)
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# Same particle data in every frame file of two runs (h5diff exit 0: no difference at all).
+same_frames() {
+  local a=$1 b=$2 n=0
+  for f in "$a"/*.frames/*.h5; do
+    h5diff -q "$f" "$b/$(basename "$(dirname "$f")")/$(basename "$f")" || fail "$f differs from the run in $b"
+    n=$((n + 1))
+  done
+  [[ $n -gt 0 ]] || fail "no frames in $a"
+  echo "  $n frames identical"
+}
+last_frame() { ls "$1"/*.frames/*.h5 | tail -1; }
+same_last_frame() {
+  local a b
+  a=$(last_frame "$1") b=$(last_frame "$2")
+  [[ $(basename "$a") == $(basename "$b") ]] || fail "last frames $a and $b are not the same frame"
+  h5diff -q "$a" "$b" || fail "last frame $b differs from $a"
+  echo "  last frame $(basename "$a") identical"
+}
+
+DISC=("$SRC/cases/paper/disc.toml" --set target_count=600 --set time.end=1e-4 --set output.every=2e-5 -q)
+SPHERE=("$SRC/tests/parallel/sphere_small.toml" -q)
+
+case "$MODE" in
+  same | sphere)
+    if [[ $MODE == same ]]; then ARGS=("${DISC[@]}"); else ARGS=("${SPHERE[@]}"); fi
+    "$SPHFRAC" run "${ARGS[@]}" -o "$WORK/alone" --checkpoint-every -1 > "$WORK/alone.log"
+    for n in "$@"; do
+      "${MPI[@]}" -np "$n" "$SPHFRAC" run "${ARGS[@]}" -o "$WORK/np$n" --checkpoint-every -1 > "$WORK/np$n.log" \
+        || { cat "$WORK/np$n.log"; fail "the run on $n processes failed"; }
+      echo "$n processes:"
+      same_frames "$WORK/alone" "$WORK/np$n"
+    done
+    ;;
+  resume)
+    LONG=("$SRC/cases/paper/disc.toml" --set target_count=600 --set time.end=4e-4 -q)
+    "$SPHFRAC" run "${LONG[@]}" -o "$WORK/alone" --checkpoint-every -1 > /dev/null
+    # Stop with SIGTERM once restart data exists; mpirun passes it on to every process.
+    stop_and_resume() {  # FIRST_RANKS RESUME_RANKS
+      local dir=$WORK/r$1to$2
+      if [[ $1 == 1 ]]; then
+        "$SPHFRAC" run "${LONG[@]}" -o "$dir" --checkpoint-every 0 > "$dir.log" 2>&1 &
+      else
+        "${MPI[@]}" -np "$1" "$SPHFRAC" run "${LONG[@]}" -o "$dir" --checkpoint-every 0 > "$dir.log" 2>&1 &
+      fi
+      local pid=$!
+      for _ in $(seq 600); do [[ -e $dir/disc.restart.h5 ]] && break; sleep 0.05; done
+      sleep 0.5
+      kill -TERM "$pid" || true
+      wait "$pid" || true
+      [[ -e $dir/disc.restart.h5 ]] || { cat "$dir.log"; fail "no restart data after SIGTERM ($1 processes)"; }
+      if [[ $2 == 1 ]]; then
+        "$SPHFRAC" run --resume "$dir/disc.h5" -q > "$dir.resume.log" 2>&1 || { cat "$dir.resume.log"; fail "resume alone"; }
+      else
+        "${MPI[@]}" -np "$2" "$SPHFRAC" run --resume "$dir/disc.h5" -q > "$dir.resume.log" 2>&1 \
+          || { cat "$dir.resume.log"; fail "resume on $2 processes"; }
+      fi
+      grep -h "resumed from" "$dir.resume.log" || true
+      echo "stopped on $1, resumed on $2:"
+      same_last_frame "$WORK/alone" "$dir"
+    }
+    stop_and_resume 2 3
+    stop_and_resume 3 1
+    stop_and_resume 1 2
+    ;;
+  kill)
+    LONG=("$SRC/cases/paper/disc.toml" --set target_count=600 --set time.end=4e-4 -q)
+    "$SPHFRAC" run "${LONG[@]}" -o "$WORK/alone" --checkpoint-every -1 > /dev/null
+    dir=$WORK/killed
+    "${MPI[@]}" -np 2 "$SPHFRAC" run "${LONG[@]}" -o "$dir" --checkpoint-every 0 > "$dir.log" 2>&1 &
+    pid=$!
+    for _ in $(seq 600); do [[ -e $dir/disc.restart.h5 ]] && break; sleep 0.05; done
+    sleep 0.5
+    # One of the two sphfrac processes (the highest pid: not necessarily process 0).
+    victim=$(pgrep -f "sphfrac run .*$dir" | grep -v "^$pid\$" | sort -n | tail -1)
+    [[ -n $victim ]] || fail "no sphfrac process to kill"
+    kill -9 "$victim"
+    code=0
+    wait "$pid" || code=$?
+    [[ $code -ne 0 ]] || fail "the run ended with exit code 0 after one of its processes was killed"
+    echo "killed process $victim: mpirun exit code $code; its message:"
+    grep -iE "exited|killed|signal|abort" "$dir.log" | head -3 || true
+    [[ -e $dir/disc.restart.h5 ]] || fail "restart data lost"
+    "$SPHFRAC" run --resume "$dir/disc.h5" -q > "$dir.resume.log" 2>&1 \
+      || { cat "$dir.resume.log"; fail "resume after the kill"; }
+    same_last_frame "$WORK/alone" "$dir"
+    ;;
+  *) fail "unknown mode $MODE" ;;
+esac
+echo "OK"
