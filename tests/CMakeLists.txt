@@ -75,3 +75,20 @@ foreach(ranks 2 3 4)
   set_tests_properties(parallel_${ranks}_ranks PROPERTIES LABELS "${parallel_labels}" TIMEOUT 300
                        ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()
+
+# `sphfrac run` under mpirun through the command line (tests/parallel/mpi_cli_test.sh): every frame
+# file equal to the run alone (the disc on 2 processes in the default suite; 3 and 4, the 3D sphere,
+# resuming across process counts and a killed process: `ctest -L mpi`).
+set(MPI_CLI_TEST bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel/mpi_cli_test.sh $<TARGET_FILE:sphfrac>
+    ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR})
+add_test(NAME mpi_cli_disc_2 COMMAND ${MPI_CLI_TEST} same 2)
+add_test(NAME mpi_cli_disc_3_4 COMMAND ${MPI_CLI_TEST} same 3 4)
+add_test(NAME mpi_cli_sphere COMMAND ${MPI_CLI_TEST} sphere 1 2 3 4)
+add_test(NAME mpi_cli_resume COMMAND ${MPI_CLI_TEST} resume)
+add_test(NAME mpi_cli_killed_process COMMAND ${MPI_CLI_TEST} kill)
+set_tests_properties(mpi_cli_disc_2 PROPERTIES LABELS "unit;mpi" TIMEOUT 600)
+set_tests_properties(mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_resume mpi_cli_killed_process
+                     PROPERTIES LABELS mpi TIMEOUT 900)
+# The killed-process test finds the run's processes by their command line: alone, not beside the
+# other runs of the same test.
+set_tests_properties(mpi_cli_killed_process PROPERTIES RUN_SERIAL TRUE)
