@@ -85,6 +85,8 @@ void write_summary_json(const std::string& path, const sim::Scene& scene, const 
       {"row_seconds", s.row_seconds},
       {"checkpoint_seconds", s.checkpoint_seconds},
       {"parallel_steps", s.parallel_steps},
+      {"processes", s.processes},
+      {"ghost_fraction", s.ghost_fraction},
       {"time_by_part", parts},
       {"limiter_steps", limiters},
       {"energy_dissipated", -s.energy_drift},  // (E_0 + W_contact - E_end) / E_0
@@ -216,6 +218,11 @@ int run_command(const RunArgs& a) {
         a.threads > 0 ? "--threads" : "measured step by step: the faster count",
         world.size() > 1 ? fmt::format(", in each of {} processes (process 0's figures)", world.size())
                          : std::string());
+    if (s.processes > 1)
+      std::cout << fmt::format(
+          "  processes: {} (Zoltan RCB shares, fixed for the run); ghosts at the end {:.0f} % of the "
+          "particles, summed over the processes\n",
+          s.processes, 100 * s.ghost_fraction);
     if (s.first_contact)
       std::cout << fmt::format(
           "  first plate contact at t = {:.4g} ms; max penetration {:.3g} of the spacing\n",

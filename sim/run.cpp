@@ -342,6 +342,11 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     s.time_by_part[q].second -= parts_at_setup[q].second;
   s.health_seconds = solver->health_seconds() - health_at_setup;
   s.parallel_steps = solver->thread_tuner().parallel_steps();
+  if (processes) {
+    s.processes = opt.processes->size();
+    s.ghost_fraction = processes->sum(static_cast<double>(solver->particles().ghosts)) /
+                       std::max<double>(1, static_cast<double>(s.particles));
+  }
   s.wall_seconds = std::chrono::duration<double>(clock::now() - wall0).count();
   return s;
 }

@@ -79,6 +79,8 @@ struct RunSummary {
   double row_seconds = 0;           ///< diagnostics and time-series rows
   double checkpoint_seconds = 0;    ///< writing restart data
   std::int64_t parallel_steps = 0;  ///< steps that ran on more than one thread
+  int processes = 1;                ///< MPI processes the run was spread over
+  double ghost_fraction = 0;        ///< ghosts held at the end, over all processes, per particle
   double physical_time = 0;
   double end_time = 0, spacing = 0;  ///< the scene's, for messages
   double initial_energy = 0, final_energy = 0, contact_work = 0;

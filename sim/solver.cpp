@@ -86,11 +86,17 @@ void Solver<D>::evaluate_forces() {
   const ScopedThreads threads(tuner_.threads());
   if (term_seconds_.size() != terms_.size()) term_seconds_.assign(terms_.size(), 0.0);
   auto t0 = Clock::now();
+  std::string search_error;
   try {
     if (halo_) search_->set_layout({p_.id.data(), p_.owned(), halo_->version()});
     search_->build(p_.x, setup_.kernel, pairs_);
   } catch (const NeighborSearchError& e) {  // a health stop: the run ends with its last good state
-    stop("neighbour_search", p_.size(), e.what(),
+    search_error = e.what();
+  }
+  if (halo_ ? halo_->any(!search_error.empty()) : !search_error.empty()) {  // every process stops
+    if (search_error.empty())
+      stopped_elsewhere("neighbour search failed");
+    stop("neighbour_search", p_.size(), search_error,
          "the particles no longer fit the neighbour search (debris flown far, or too many particles)");
   }
   search_seconds_ += seconds_since(t0);
@@ -113,6 +119,7 @@ void Solver<D>::evaluate_forces() {
   }
   const bool corrected = !p_.gradient_correction.empty();
   if (corrected) refresh_ghosts({bytes_of(p_.gradient_correction)});  // the momentum pass reads B_j
+  halo_seconds_ += seconds_since(t0);
   scaled_stress_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i)
@@ -132,6 +139,7 @@ void Solver<D>::evaluate_forces() {
     if (p_.clamped[i]) p_.a[i].setZero();
   // Ghosts take their owners' accelerations: the kick then moves them as their owners.
   refresh_ghosts({bytes_of(p_.a)});
+  halo_seconds_ += seconds_since(t0);
 }
 
 template <int D>
@@ -225,9 +233,12 @@ StepInfo Solver<D>::advance() {
   // The rates pass: the strain rates the scene chose, in one neighbour walk.
   compose([&](auto&... pair) { gather<D>(pairs_, p_.owned(), pair...); }, std::tuple<>(),
           pair_of(continuity_, ctx), pair_of(elasticity_, ctx));
-  if (!p_.S.empty()) refresh_ghosts({bytes_of(p_.drho), bytes_of(p_.S)});
-  else refresh_ghosts({bytes_of(p_.drho)});
   rates_pass_seconds_ += seconds_since(t0);
+  if (!p_.S.empty())
+    refresh_ghosts({bytes_of(p_.drho), bytes_of(p_.S)});
+  else
+    refresh_ghosts({bytes_of(p_.drho)});
+  halo_seconds_ += seconds_since(t0);
   for (std::size_t q = 0; q < terms_.size(); ++q) {
     terms_[q]->update(p_, dt);
     term_seconds_[q] += seconds_since(t0);
@@ -242,8 +253,9 @@ StepInfo Solver<D>::advance() {
   time_ += dt;
   last_dt_ = dt;
   ++steps_;
-  if (halo_) halo_->update(p_, setup_.kernel.support());
   integrate_seconds_ += seconds_since(t0);
+  if (halo_) halo_->update(p_, setup_.kernel.support());
+  halo_seconds_ += seconds_since(t0);
   evaluate_forces();
   StepContext<D> after{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, dt, reduce()};
   for (auto& t : terms_) t->after_step(after, dt);
@@ -408,6 +420,14 @@ void Solver<D>::stop(const std::string& check, std::size_t i, const std::string&
 }
 
 template <int D>
+void Solver<D>::stopped_elsewhere(const std::string& what) const {
+  throw SolverError("another_process", -1, "", time_, steps_,
+                    fmt::format("stopped at t = {:.6e} s, step {}: another process {} (its message names the "
+                                "particle)",
+                                time_, steps_, what));
+}
+
+template <int D>
 void Solver<D>::check_time_step(const StepInfo& info) {
   const double dt = info.criterion_dt;
   const bool collapsed = dt0_ > 0 && dt < setup_.health.dt_floor * dt0_;
@@ -487,10 +507,7 @@ void Solver<D>::check_health() const {
   for (std::size_t i = 0; i < n; ++i)
     if (not_finite(i) || out_of_region(i)) first = std::min(first, i);
   // A stop is taken by every process: the one that found the problem names it, the others say so.
-  if (halo_ && halo_->any(first < n) && first == n)
-    throw SolverError("another", -1, "", time_, steps_,
-                      fmt::format("stopped at t = {:.6e} s, step {}: another process failed a health check",
-                                  time_, steps_));
+  if (halo_ && halo_->any(first < n) && first == n) stopped_elsewhere("failed a health check");
   if (first < n) {
     const std::size_t i = first;
     if (const char* bad = not_finite(i)) {
@@ -526,10 +543,7 @@ void Solver<D>::check_health() const {
   std::optional<HealthIssue> term_issue;
   for (const auto& t : terms_)
     if (!term_issue) term_issue = t->health(ctx, setup_.health);
-  if (halo_ && halo_->any(term_issue.has_value()) && !term_issue)
-    throw SolverError("another", -1, "", time_, steps_,
-                      fmt::format("stopped at t = {:.6e} s, step {}: another process failed a health check",
-                                  time_, steps_));
+  if (halo_ && halo_->any(term_issue.has_value()) && !term_issue) stopped_elsewhere("failed a health check");
   if (term_issue) stop(term_issue->check, term_issue->index, term_issue->quantity, term_issue->cause);
   // Energy growth: the scheme only dissipates (artificial viscosity), so E - E_0 - W_external must not grow.
   if (e0_ > 0) {
@@ -561,6 +575,7 @@ std::vector<std::pair<std::string, double>> Solver<D>::time_by_part() const {
   for (std::size_t q = 0; q < terms_.size() && q < term_seconds_.size(); ++q)
     parts.emplace_back(terms_[q]->name(), term_seconds_[q]);
   parts.emplace_back("integration", integrate_seconds_);
+  if (halo_) parts.emplace_back("ghost exchange", halo_seconds_);
   return parts;
 }
 

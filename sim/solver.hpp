@@ -146,6 +146,8 @@ class Solver {
   void set_health_references();  ///< E_0 and the bounding region, from the current state
   [[noreturn]] void stop(const std::string& check, std::size_t index, const std::string& quantity,
                          const std::string& cause) const;
+  /// The stop of a process whose own state is fine when another process stopped (stops are collective).
+  [[noreturn]] void stopped_elsewhere(const std::string& what) const;
   void check_time_step(const StepInfo& info);
   StepInfo choose_time_step() const;
   /// How values computed over this process's particles combine into the run's.
@@ -182,6 +184,7 @@ class Solver {
   // Wall-clock accounting (a few clock reads per step, nothing per particle).
   double search_seconds_ = 0, core_seconds_ = 0, forces_pass_seconds_ = 0, rates_pass_seconds_ = 0,
          integrate_seconds_ = 0;
+  double halo_seconds_ = 0;  ///< choosing and refreshing ghosts (a run on several processes)
   std::vector<double> term_seconds_;
   // Health-check references: the bounding region and E_0 of the state the first step starts from
   // (set at construction, and again before the first step), and dt_0 (the first step's).

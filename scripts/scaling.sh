@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Strong scaling on this machine (issue 15), written to docs/scaling.md: the 2D paper disc at 80,000
+# particles and the 3D sandstone sphere at about 100,000, each over a short window (a few tens of
+# steps: the cost of a step, not of a whole run), as 1 process x 1 thread, 1 x 2 threads and
+# 2 processes x 1 thread. Each configuration REPEATS times (default 3), alternating, medians quoted;
+# the share of a step spent choosing and refreshing ghosts comes from the run's own clocks.
+# Usage: bash scripts/scaling.sh [OUT.md]   (about 5 minutes on 2 quiet cores)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+OUT=${1:-docs/scaling.md}
+REPEATS=${REPEATS:-3}
+bash scripts/ensure-packages.sh scaling jq >&2
+BUILD_TARGETS=sphfrac bash scripts/build.sh >&2
+SPHFRAC=$PWD/build/cli/sphfrac
+WORK=$(mktemp -d /tmp/sphfrac-scaling.XXXXXX)
+trap 'rm -rf "$WORK"' EXIT
+MPI=(mpiexec --oversubscribe --allow-run-as-root)
+
+# name | scene and its settings
+CASES=(
+  "disc 2D, 80,000 particles|cases/paper/disc.toml --set target_count=80000 --set time.end=2e-6"
+  "sphere 3D, 100,000 particles|bench/peers/sphere.toml --set spacing=0.001736 --set bodies.0.center=[0.0,0.0505,0.0] --set time.end=6e-6"
+)
+CONFIGS=("1 1" "1 2" "2 1")  # processes threads
+
+run_one() {  # scene-args processes threads json
+  local args=$1 procs=$2 threads=$3 json=$4
+  # shellcheck disable=SC2086
+  if [[ $procs == 1 ]]; then
+    OMP_NUM_THREADS=$threads "$SPHFRAC" run $args -o "$WORK/run" -q --overwrite --checkpoint-every -1 \
+      --set output.every=0 --set 'output.times=[]' --threads "$threads" --summary-json "$json" > /dev/null
+  else
+    OMP_NUM_THREADS=$threads "${MPI[@]}" -np "$procs" -x OMP_NUM_THREADS "$SPHFRAC" run $args -o "$WORK/run" \
+      -q --overwrite --checkpoint-every -1 --set output.every=0 --set 'output.times=[]' --threads "$threads" \
+      --summary-json "$json" > /dev/null
+  fi
+}
+median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+
+{
+  echo "# Strong scaling on one machine"
+  echo
+  echo "Written by \`bash scripts/scaling.sh\` at $(git rev-parse --short HEAD)$(git diff --quiet || echo ' (with uncommitted changes)') on $(date -u +%Y-%m-%d)."
+  echo "Machine: $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')), load before the runs: $(cut -d' ' -f1-3 /proc/loadavg)."
+  echo "Each configuration ran $REPEATS times, alternating; the table gives medians of the step time"
+  echo "(the run's own clock of Solver::step, process 0's), not of start-up or output."
+  echo
+} > "$WORK/head.md"
+
+for c in "${CASES[@]}"; do
+  name=${c%%|*} args=${c#*|}
+  for r in $(seq "$REPEATS"); do
+    for cfg in "${CONFIGS[@]}"; do
+      read -r procs threads <<< "$cfg"
+      echo "$name: $procs process(es) x $threads thread(s), repeat $r" >&2
+      run_one "$args" "$procs" "$threads" "$WORK/$(echo "$name" | tr -cd 'a-z0-9')-$procs-$threads-$r.json"
+    done
+  done
+done
+
+{
+  cat "$WORK/head.md"
+  echo "| case | processes x threads | particles | steps | ms a step (median) | speed-up over 1 x 1 | ghost exchange share of the step | ghosts at the end (per particle, all processes) |"
+  echo "|---|---|---:|---:|---:|---:|---:|---:|"
+  for c in "${CASES[@]}"; do
+    name=${c%%|*}
+    key=$(echo "$name" | tr -cd 'a-z0-9')
+    base=""
+    for cfg in "${CONFIGS[@]}"; do
+      read -r procs threads <<< "$cfg"
+      files=("$WORK/$key-$procs-$threads-"*.json)
+      ms=$(for f in "${files[@]}"; do jq '1000 * .step_seconds / .steps_this_run' "$f"; done | median)
+      share=$(for f in "${files[@]}"; do
+        jq '([.time_by_part[] | select(.part == "ghost exchange") | .seconds] | add // 0) / .step_seconds' "$f"
+      done | median)
+      [[ -n $base ]] || base=$ms
+      f=${files[0]}
+      printf '| %s | %s x %s | %s | %s | %.3g | %.2f | %.0f %% | %.2f |\n' "$name" "$procs" "$threads" \
+        "$(jq .particles "$f")" "$(jq .steps_this_run "$f")" "$ms" "$(echo "$base / $ms" | bc -l)" \
+        "$(echo "100 * $share" | bc -l)" "$(jq .ghost_fraction "$f")"
+    done
+  done
+  echo
+  cat docs/scaling-notes.md
+} > "$OUT"
+echo "wrote $OUT" >&2
