@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "sim/core/reproducible_sum.hpp"
 #include "sim/terms/artificial_stress.hpp"
 #include "sim/terms/artificial_viscosity.hpp"
 #include "sim/terms/continuity.hpp"
@@ -585,8 +586,8 @@ Energies Solver<D>::energies() const {
   // Also called between steps (diagnostics): on the tuner's count too, or a one-thread run would
   // wake, and spin, the second thread once a step.
   const ScopedThreads threads(tuner_.threads());
-  // Each particle's terms on the step's threads, then exact sums: the same bits whatever the
-  // thread count or the spread over processes.
+  // Each particle's terms on the step's threads, then reproducible sums: the same bits whatever
+  // the thread count or the spread over processes.
   const std::size_t n = p_.owned();
   energy_terms_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
@@ -600,18 +601,11 @@ Energies Solver<D>::energies() const {
     // Volumetric part from the EOS (exact for the Murnaghan stiffening; p^2/(2K) would count 4x too
     // much at 5 km/s), deviatoric part S:S/(4G).
     t[1] = p_.mass[i] * m.volumetric_energy(pc);
-    t[2] = m.shear > 0 ? p_.mass[i] / p_.rho[i] * (dev.array() * dev.array()).sum() / (4.0 * m.shear) : 0.0;
-  }
-  ExactSum kinetic, elastic;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& t = energy_terms_[i];
-    kinetic.add(t[0]);
-    elastic.add(t[1]);
-    elastic.add(t[2]);
+    if (m.shear > 0) t[1] += p_.mass[i] / p_.rho[i] * (dev.array() * dev.array()).sum() / (4.0 * m.shear);
   }
   Energies e;
-  e.kinetic = reduce().sum(kinetic).value();
-  e.elastic = reduce().sum(elastic).value();
+  e.kinetic = reproducible_sum(energy_terms_.data()->data(), n, 2, reduce());
+  e.elastic = reproducible_sum(energy_terms_.data()->data() + 1, n, 2, reduce());
   energies_ = e;
   energies_version_ = state_version_;
   return e;
@@ -619,13 +613,10 @@ Energies Solver<D>::energies() const {
 
 template <int D>
 Vec<D> Solver<D>::momentum() const {
-  std::array<ExactSum, D> sum;
-  for (std::size_t i = 0; i < p_.owned(); ++i) {
-    const Vec<D> m = p_.mass[i] * synchronized_velocity(i);
-    for (int a = 0; a < D; ++a) sum[a].add(m[a]);
-  }
+  momentum_terms_.resize(p_.owned());
+  for (std::size_t i = 0; i < p_.owned(); ++i) momentum_terms_[i] = p_.mass[i] * synchronized_velocity(i);
   Vec<D> mom;
-  for (int a = 0; a < D; ++a) mom[a] = reduce().sum(sum[a]).value();
+  for (int a = 0; a < D; ++a) mom[a] = reproducible_sum(momentum_terms_.data()->data() + a, p_.owned(), D, reduce());
   return mom;
 }
 

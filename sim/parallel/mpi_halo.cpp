@@ -57,20 +57,6 @@ double MpiHalo<D>::sum(double local) const {
 }
 
 template <int D>
-ExactSum MpiHalo<D>::sum(const ExactSum& local) const {
-  std::vector<std::byte> mine;
-  append_bytes(mine, local.digits());
-  append_bytes(mine, local.special());
-  ExactSum total;
-  for (const auto& b : comm_.allgather(mine)) {
-    const std::byte* in = b.data();
-    const auto digits = read_bytes<ExactSum::Digits>(in);
-    total += ExactSum::from(digits, read_bytes<double>(in));
-  }
-  return total;
-}
-
-template <int D>
 bool MpiHalo<D>::any(bool failed_here) const {
   return comm_.max(failed_here ? 1.0 : 0.0) > 0;
 }

@@ -29,7 +29,6 @@ class MpiHalo final : public Halo<D> {
                                    std::size_t components) const override;
   bool root() const override { return comm_.rank() == 0; }
   double sum(double local) const override;
-  ExactSum sum(const ExactSum& local) const override;
   double min(double local) const override { return comm_.min(local); }
   double max(double local) const override { return comm_.max(local); }
 

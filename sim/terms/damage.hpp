@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/core/reproducible_sum.hpp"
 #include "sim/material/damage_model.hpp"
 #include "sim/material/flaws.hpp"
 #include "sim/scene/scene.hpp"
@@ -86,16 +87,16 @@ class Damage final : public Term<D> {
       rate_max = std::max(rate_max, rate);
     }
     rate_max_ = rate_max;
-    // Volume-weighted mean damage of this state, for the time series (exact sums: the same answer
+    // Volume-weighted mean damage of this state, for the time series (reproducible sums: the same answer
     // on any thread or process count). Derived here, so a rollback or a restart needs nothing kept.
-    ExactSum vd, v;
+    volume_.resize(2 * p.owned());  // V_i and V_i D_i, interleaved
     for (std::size_t i = 0; i < p.owned(); ++i) {
-      const double vol = p.mass[i] / p.rho[i];
-      vd.add(vol * p.damage[i]);
-      v.add(vol);
+      volume_[2 * i] = p.mass[i] / p.rho[i];
+      volume_[2 * i + 1] = volume_[2 * i] * p.damage[i];
     }
-    const double volume = c.reduce.sum(v).value();
-    mean_damage_ = volume > 0 ? c.reduce.sum(vd).value() / volume : 0;
+    const double volume = reproducible_sum(volume_.data(), p.owned(), 2, c.reduce);
+    const double damaged = reproducible_sum(volume_.data() + 1, p.owned(), 2, c.reduce);
+    mean_damage_ = volume > 0 ? damaged / volume : 0;
     ++this->sweeps;
   }
 
@@ -139,6 +140,7 @@ class Damage final : public Term<D> {
   FlawSet flaws_;
   std::vector<double> initial_;
   double rate_max_ = 0, mean_damage_ = 0;
+  std::vector<double> volume_;  ///< V and V D of the owned particles (scratch of the mean damage)
 };
 
 }  // namespace sim

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <optional>
 
+#include "sim/core/reproducible_sum.hpp"
 #include "sim/scene/scene.hpp"
 #include "sim/terms/term.hpp"
 
@@ -61,14 +62,11 @@ class PlateContact final : public Term<D> {
       power_[i] = 0.5 * (previous[i] + f).dot(p.v[i]);
       previous[i] = f;
     }
-    ExactSum force, power;  // exact: the same totals on any thread or process count
-    for (std::size_t i = 0; i < p.owned(); ++i) {
-      force.add(force_[i]);
-      power.add(power_[i]);
+    for (std::size_t i = 0; i < p.owned(); ++i)
       if (force_[i] > 0) totals_.max_overlap = std::max(totals_.max_overlap, force_[i] / k_);
-    }
-    total_force_ = c.reduce.sum(force).value();
-    total_power_ = c.reduce.sum(power).value();
+    // The same totals on any thread or process count.
+    total_force_ = reproducible_sum(force_.data(), p.owned(), 1, c.reduce);
+    total_power_ = reproducible_sum(power_.data(), p.owned(), 1, c.reduce);
     totals_.max_overlap = c.reduce.max(totals_.max_overlap);
     if (total_force_ > 0 && !totals_.first_contact) totals_.first_contact = c.time;
     min_mass_ = *std::min_element(p.mass.begin(), p.mass.end());
