@@ -233,8 +233,8 @@ int run_command(const RunArgs& a) {
       const int sig = g_stop_signal;
       if (world.rank() == 0)
         std::cerr << fmt::format(
-          "sphfrac run: stopped by {} at t = {:.4g} ms of {:.4g} ms; {} is complete up to there\n",
-          sig == SIGINT ? "SIGINT" : "SIGTERM", s.physical_time * 1e3, s.end_time * 1e3, s.h5.string());
+            "sphfrac run: stopped by {} at t = {:.4g} ms of {:.4g} ms; {} is complete up to there\n",
+            sig == SIGINT ? "SIGINT" : "SIGTERM", s.physical_time * 1e3, s.end_time * 1e3, s.h5.string());
       return 128 + sig;
     }
   } catch (const sim::io::RestartError& e) {

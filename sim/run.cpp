@@ -5,14 +5,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <exception>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <set>
 #include <stdexcept>
 
 #include "sim/build.hpp"
-#include "sim/parallel/communicator.hpp"
 #include "sim/build_id.hpp"  // generated at build time (sim/build_id.cmake): SPHFRAC_GIT_COMMIT
 #include "sim/io/durable_file.hpp"
 #include "sim/io/frame_builder.hpp"
@@ -20,6 +19,7 @@
 #include "sim/io/run_layout.hpp"
 #include "sim/io/run_lock.hpp"
 #include "sim/io/run_writer.hpp"
+#include "sim/parallel/communicator.hpp"
 #include "sim/parallel/gathered_frame.hpp"
 #include "sim/parallel/mpi_halo.hpp"
 #include "sim/scene/scene_toml.hpp"
@@ -197,8 +197,9 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   RunSummary s;
   s.steps_at_start = solver->steps();  // a resumed run's earlier steps (0 for a new run)
   s.setup_seconds = setup_seconds;
-  s.particles = static_cast<std::size_t>(
-      processes ? processes->sum(static_cast<double>(solver->particles().owned())) : solver->particles().size());
+  s.particles =
+      static_cast<std::size_t>(processes ? processes->sum(static_cast<double>(solver->particles().owned()))
+                                         : solver->particles().size());
   s.initial_energy = solver->initial_energy();
   s.min_dt = std::numeric_limits<double>::infinity();
   StepInfo last{0, "none"};
@@ -307,7 +308,8 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
       s.interrupted = true;
       break;
     }
-    bool checkpoint_due = opt.checkpoint_every >= 0 &&
+    bool checkpoint_due =
+        opt.checkpoint_every >= 0 &&
         std::chrono::duration<double>(clock::now() - last_checkpoint).count() >= opt.checkpoint_every;
     if (processes) checkpoint_due = processes->any(checkpoint_due);  // process clocks differ
     if (checkpoint_due) checkpoint();
@@ -400,7 +402,8 @@ RunSummary resume_run(const std::filesystem::path& run_h5, const RunOptions& opt
                            "the run file is missing (no such file): give the RUN.h5 that `sphfrac run` "
                            "printed as its output");
   std::optional<io::RunLock> lock;
-  on_process_0(options, [&] { lock.emplace(io::RunLock::acquire(run_h5, options.on_note)); });  // before any work
+  on_process_0(options,
+               [&] { lock.emplace(io::RunLock::acquire(run_h5, options.on_note)); });  // before any work
   const io::RestartState state = io::read_restart(run_h5);  // every process reads it
   Scene scene;
   try {

@@ -95,8 +95,7 @@ void Solver<D>::evaluate_forces() {
     search_error = e.what();
   }
   if (halo_ ? halo_->any(!search_error.empty()) : !search_error.empty()) {  // every process stops
-    if (search_error.empty())
-      stopped_elsewhere("neighbour search failed");
+    if (search_error.empty()) stopped_elsewhere("neighbour search failed");
     stop("neighbour_search", p_.size(), search_error,
          "the particles no longer fit the neighbour search (debris flown far, or too many particles)");
   }
@@ -268,7 +267,7 @@ StepInfo Solver<D>::advance() {
 
 template <int D>
 void Solver<D>::restore_last_good() {
-  if (!last_good_.valid) return;  // no step taken yet: the state is the initial one
+  if (!last_good_.valid) return;         // no step taken yet: the state is the initial one
   const std::size_t owned = p_.owned();  // the same before and after the step (nothing migrates)
   for_each_state_field<D>([&](const char*, auto field) { (p_.*field).swap(last_good_.p.*field); });
   if (halo_) {  // the ghosts may have changed since the copy: choose them again, from the owners
@@ -352,7 +351,8 @@ void Solver<D>::load_state(const io::RestartState& s) {
   const std::size_t owned = p_.owned();
   const double total = reduce().sum(static_cast<double>(owned));
   if (scalar("solver.particles") != total)
-    throw std::invalid_argument(fmt::format("{} particles saved, the scene makes {}", scalar("solver.particles"), total));
+    throw std::invalid_argument(
+        fmt::format("{} particles saved, the scene makes {}", scalar("solver.particles"), total));
   for_each_state_field<D>([&](const char* name, auto field) {
     auto& v = p_.*field;
     using T = typename std::decay_t<decltype(v)>::value_type;
@@ -616,7 +616,8 @@ Vec<D> Solver<D>::momentum() const {
   momentum_terms_.resize(p_.owned());
   for (std::size_t i = 0; i < p_.owned(); ++i) momentum_terms_[i] = p_.mass[i] * synchronized_velocity(i);
   Vec<D> mom;
-  for (int a = 0; a < D; ++a) mom[a] = reproducible_sum(momentum_terms_.data()->data() + a, p_.owned(), D, reduce());
+  for (int a = 0; a < D; ++a)
+    mom[a] = reproducible_sum(momentum_terms_.data()->data() + a, p_.owned(), D, reduce());
   return mom;
 }
 

@@ -151,7 +151,9 @@ class Solver {
   void check_time_step(const StepInfo& info);
   StepInfo choose_time_step() const;
   /// How values computed over this process's particles combine into the run's.
-  const Reduction& reduce() const { return halo_ ? static_cast<const Reduction&>(*halo_) : Reduction::alone(); }
+  const Reduction& reduce() const {
+    return halo_ ? static_cast<const Reduction&>(*halo_) : Reduction::alone();
+  }
   /// Copy the owners' values of these fields into the ghosts (nothing without a halo).
   void refresh_ghosts(std::initializer_list<FieldBytes> fields) {
     if (halo_) halo_->refresh(fields);
@@ -171,7 +173,7 @@ class Solver {
   NeighborList<D> pairs_;
   std::vector<MatD<D>> scaled_stress_;  ///< sigma_i B_i^T / rho_i^2 of the momentum sweep (scratch)
   mutable std::vector<std::array<double, 2>> energy_terms_;  ///< energies(): kinetic, elastic (scratch)
-  mutable std::vector<Vec<D>> momentum_terms_;  ///< momentum(): m v per particle (scratch)
+  mutable std::vector<Vec<D>> momentum_terms_;               ///< momentum(): m v per particle (scratch)
   // Every change of state goes through evaluate_forces() or the non-const particles(), which count
   // it here; energies() is recomputed only for a state it has not seen.
   std::uint64_t state_version_ = 0;

@@ -60,6 +60,7 @@ file(GLOB PARALLEL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pa
 add_executable(sphfrac_parallel_tests ${PARALLEL_TEST_SOURCES})
 target_include_directories(sphfrac_parallel_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphfrac_parallel_tests PRIVATE sphfrac_sim GTest::gtest)
+target_compile_definitions(sphfrac_parallel_tests PRIVATE SPHFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME parallel_one_rank COMMAND sphfrac_parallel_tests)
 set_tests_properties(parallel_one_rank PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=1)
 foreach(ranks 2 3 4)

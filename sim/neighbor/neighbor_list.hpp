@@ -120,5 +120,4 @@ void fit(V& v, std::size_t n) {
   v.resize(n);
 }
 
-
 }  // namespace sim

@@ -30,7 +30,8 @@ class Processes : public Reduction {
   virtual bool any(bool failed_here) const = 0;
   /// The values (`components` per particle) of every process's particles, in id order (particle
   /// id k's at k * components), at process 0; empty elsewhere. Collective.
-  virtual std::vector<double> gather_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& values,
+  virtual std::vector<double> gather_by_id(const std::vector<std::int64_t>& ids,
+                                           const std::vector<double>& values,
                                            std::size_t components) const = 0;
   /// Of values over all particles in id order (as gather_by_id makes them), those of ids.
   static std::vector<double> pick_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& all,

@@ -40,7 +40,8 @@ double distance2(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
 }  // namespace
 
 template <int D>
-MpiHalo<D>::MpiHalo(const Communicator& comm, double skin_fraction) : comm_(comm), skin_fraction_(skin_fraction) {}
+MpiHalo<D>::MpiHalo(const Communicator& comm, double skin_fraction)
+    : comm_(comm), skin_fraction_(skin_fraction) {}
 
 template <int D>
 double MpiHalo<D>::sum(double local) const {
@@ -80,7 +81,8 @@ void MpiHalo<D>::distribute(Particles<D>& p, double support) {
     points.push_back(x);
     ids.push_back(p.id[i]);
   }
-  const std::vector<int> slice_owner = partition_rcb(comm_, points, ids, std::vector<double>(points.size(), 1.0));
+  const std::vector<int> slice_owner =
+      partition_rcb(comm_, points, ids, std::vector<double>(points.size(), 1.0));
   std::vector<std::byte> mine(slice_owner.size() * sizeof(int));
   if (!slice_owner.empty()) std::memcpy(mine.data(), slice_owner.data(), mine.size());
   std::vector<int> owner;
@@ -169,14 +171,15 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
   received_.assign(ranks, 0);
   for (int r = 0; r < ranks; ++r) {
     if (in[r].size() % record != 0)
-      throw std::runtime_error(fmt::format("ghost message from process {} is {} bytes, not whole records of {}",
-                                           r, in[r].size(), record));
+      throw std::runtime_error(fmt::format(
+          "ghost message from process {} is {} bytes, not whole records of {}", r, in[r].size(), record));
     received_[r] = in[r].size() / record;
     const std::byte* at = in[r].data();
     for (std::size_t g = 0; g < received_[r]; ++g) {
       const auto id = read_bytes<std::int64_t>(at);
       if (id < 0 || static_cast<std::size_t>(id) >= all_.size())
-        throw std::runtime_error(fmt::format("ghost id {} from process {} is not a particle of the scene", id, r));
+        throw std::runtime_error(
+            fmt::format("ghost id {} from process {} is not a particle of the scene", id, r));
       const auto k = static_cast<std::size_t>(id);
       Particles<D>::for_each_field([&](const char*, auto field) {
         auto& v = p.*field;
@@ -212,7 +215,8 @@ template <int D>
 bool MpiHalo<D>::update(Particles<D>& p, double support) {
   const double limit2 = 0.25 * skin_ * skin_;
   bool moved = reference_.size() != p.size();
-  for (std::size_t i = 0; i < p.size() && !moved; ++i) moved = !((p.x[i] - reference_[i]).squaredNorm() <= limit2);
+  for (std::size_t i = 0; i < p.size() && !moved; ++i)
+    moved = !((p.x[i] - reference_[i]).squaredNorm() <= limit2);
   if (!any(moved)) return false;
   drop_ghosts(p);
   select_ghosts(p, support);
@@ -257,7 +261,8 @@ void MpiHalo<D>::refresh(std::initializer_list<FieldBytes> fields) {
 }
 
 template <int D>
-std::vector<double> MpiHalo<D>::gather_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& values,
+std::vector<double> MpiHalo<D>::gather_by_id(const std::vector<std::int64_t>& ids,
+                                             const std::vector<double>& values,
                                              std::size_t components) const {
   if (values.size() != ids.size() * components)
     throw std::logic_error("gather_by_id: values are not components per id");
@@ -277,7 +282,8 @@ std::vector<double> MpiHalo<D>::gather_by_id(const std::vector<std::int64_t>& id
   for (std::size_t r = 0; r < n; ++r) {
     const auto id = read_bytes<std::int64_t>(at);
     if (id < 0 || static_cast<std::size_t>(id) >= n || seen[id])
-      throw std::logic_error(fmt::format("gather_by_id: particle id {} missing, repeated or out of range", id));
+      throw std::logic_error(
+          fmt::format("gather_by_id: particle id {} missing, repeated or out of range", id));
     seen[id] = 1;
     for (std::size_t c = 0; c < components; ++c) out[id * components + c] = read_bytes<double>(at);
   }

@@ -42,11 +42,11 @@ class MpiHalo final : public Halo<D> {
 
   const Communicator& comm_;
   double skin_fraction_;
-  Particles<D> all_;                            ///< the scene's full set: the ghosts' fixed data
+  Particles<D> all_;                              ///< the scene's full set: the ghosts' fixed data
   std::vector<std::vector<std::uint32_t>> send_;  ///< per process: my particles it holds as ghosts
-  std::vector<std::size_t> received_;           ///< per process: how many of its particles I hold
-  std::vector<Vec<D>> reference_;               ///< positions when the ghosts were chosen
-  std::size_t first_ghost_ = 0;                 ///< the owned count when the ghosts were chosen
+  std::vector<std::size_t> received_;             ///< per process: how many of its particles I hold
+  std::vector<Vec<D>> reference_;                 ///< positions when the ghosts were chosen
+  std::size_t first_ghost_ = 0;                   ///< the owned count when the ghosts were chosen
   double skin_ = 0;
   std::uint64_t version_ = 0;
   std::int64_t selections_ = 0;

@@ -14,44 +14,11 @@ namespace {
 
 using sim::parallel::Communicator;
 
-/// The paper disc, every term of the paper on, at about 600 particles (a few seconds a run).
-std::string disc_scene() {
-  return R"(
-target_count = 600
-kernel = "wendland_c2"
-smoothing_factor = 1.5
-terms = ["continuity", "elasticity", "artificial_viscosity", "artificial_stress", "damage", "plate_contact"]
-[materials.sandstone]
-density = 2300.0
-bulk_modulus = 12.2e9
-shear_modulus = 2.67e9
-[materials.sandstone.flaws]
-k = 1.0e22
-m = 9.0
-k_unit = "cm^-3"
-mode = "weibull"
-volume_rule_2d = "dx^3"
-[[bodies]]
-material = "sandstone"
-shape = "disc"
-center = [0.0, 0.05005]
-radius = 0.05
-lattice = "rings"
-velocity = [0.0, -100.0]
-[artificial_viscosity]
-alpha = 1.0
-beta = 1.0
-[artificial_stress]
-epsilon = 0.3
-n = 4.0
-[damage]
-crack_speed_factor = 0.4
-[plate]
-point = [0.0, 0.0]
-normal = [0.0, 1.0]
-[time]
-end = 1.0e-3
-)";
+/// The paper disc, every term of the paper on, at about 600 particles with Weibull flaws (a
+/// second a run).
+sim::Scene disc_scene() {
+  return sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/cases/paper/disc.toml",
+                         {"target_count=600", "materials.sandstone.flaws.mode=\"weibull\""});
 }
 
 /// One record per owned particle: id, then x, v, rho, damage, S (the state a frame shows).
@@ -67,8 +34,8 @@ std::vector<std::byte> owned_state(const sim::Particles<D>& p) {
   }
   return out;
 }
-constexpr std::size_t kRecord2 = sizeof(std::int64_t) + 2 * sizeof(sim::Vec<2>) + 2 * sizeof(double) +
-                                 sizeof(sim::Mat3);
+constexpr std::size_t kRecord2 =
+    sizeof(std::int64_t) + 2 * sizeof(sim::Vec<2>) + 2 * sizeof(double) + sizeof(sim::Mat3);
 
 /// The gathered records sorted by id, as one byte string.
 std::vector<std::byte> by_id(const std::vector<std::byte>& records, std::size_t record) {
@@ -80,13 +47,14 @@ std::vector<std::byte> by_id(const std::vector<std::byte>& records, std::size_t 
   }
   std::sort(order.begin(), order.end());
   std::vector<std::byte> out;
-  for (const auto& [id, at] : order) out.insert(out.end(), records.begin() + at, records.begin() + at + record);
+  for (const auto& [id, at] : order)
+    out.insert(out.end(), records.begin() + at, records.begin() + at + record);
   return out;
 }
 
 TEST(DistributedSolver, PaperDiscOnSeveralProcessesIsBitIdenticalToOne) {
   const Communicator comm;
-  const sim::Scene scene = sim::parse_scene(disc_scene(), "disc.toml");
+  const sim::Scene scene = disc_scene();
   // Through first contact, damage growth and a few ghost reselections.
   const int steps = 400;
   auto alone = sim::build_solver<2>(scene);

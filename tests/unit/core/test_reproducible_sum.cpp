@@ -1,8 +1,6 @@
 // reproducible_sum: the same bits for any order of the values (and so any split between threads
 // or processes, which the multi-process tests check through whole frame files), close to the
 // true sum, and through cancellation that a plain sum loses.
-#include "sim/core/reproducible_sum.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,11 +9,11 @@
 #include <random>
 #include <vector>
 
+#include "sim/core/reproducible_sum.hpp"
+
 namespace {
 
-double rsum(const std::vector<double>& v) {
-  return sim::reproducible_sum(v);
-}
+double rsum(const std::vector<double>& v) { return sim::reproducible_sum(v); }
 
 TEST(ReproducibleSum, SmallCases) {
   EXPECT_EQ(rsum({}), 0.0);
