@@ -117,7 +117,9 @@ void Solver<D>::evaluate_forces() {
     terms_[q]->prepare(ctx);
     term_seconds_[q] += seconds_since(t0);
   }
-  const bool corrected = !p_.gradient_correction.empty();
+  // From the scene, not from the arrays: a process may hold no particle, and every process must
+  // take part in the same exchanges.
+  const bool corrected = elasticity_ && elasticity_->corrected();
   if (corrected) refresh_ghosts({bytes_of(p_.gradient_correction)});  // the momentum pass reads B_j
   halo_seconds_ += seconds_since(t0);
   scaled_stress_.resize(n);
@@ -234,7 +236,7 @@ StepInfo Solver<D>::advance() {
   compose([&](auto&... pair) { gather<D>(pairs_, p_.owned(), pair...); }, std::tuple<>(),
           pair_of(continuity_, ctx), pair_of(elasticity_, ctx));
   rates_pass_seconds_ += seconds_since(t0);
-  if (!p_.S.empty())
+  if (elasticity_)
     refresh_ghosts({bytes_of(p_.drho), bytes_of(p_.S)});
   else
     refresh_ghosts({bytes_of(p_.drho)});
@@ -325,7 +327,7 @@ void Solver<D>::save_state(io::RestartState& s) const {
   for_each_state_field<D>([&](const char* name, auto field) {
     using T = typename std::decay_t<decltype(p_.*field)>::value_type;
     std::vector<double> values = flatten(p_.*field);
-    if (halo_ && !(p_.*field).empty()) {
+    if (halo_ && halo_->any(!(p_.*field).empty())) {  // present on some process: gathered on all
       values.resize(owned * components<T>());
       values = halo_->gather_by_id(std::vector<std::int64_t>(p_.id.begin(), p_.id.begin() + owned), values,
                                    components<T>());
@@ -357,7 +359,8 @@ void Solver<D>::load_state(const io::RestartState& s) {
     auto& v = p_.*field;
     using T = typename std::decay_t<decltype(v)>::value_type;
     const auto it = s.arrays.find(std::string("particles.") + name);
-    const std::size_t expected = v.empty() ? 0 : static_cast<std::size_t>(total) * components<T>();
+    const bool present = halo_ ? halo_->any(!v.empty()) : !v.empty();  // a process may hold none
+    const std::size_t expected = present ? static_cast<std::size_t>(total) * components<T>() : 0;
     const std::size_t got = it == s.arrays.end() ? 0 : it->second.size();
     if (got != expected)
       throw std::invalid_argument(

@@ -63,8 +63,10 @@ Frame make_frame(const Solver<D>& solver, const std::vector<std::string>& fields
     fr.fields.push_back(std::move(f));
   }
   // Damage fields exist only when the damage term is on.
-  if (!p.damage.empty()) fr.fields.push_back(scalar_field("damage", p.damage));
-  if (want("effective_strain") && !p.effective_strain.empty())
+  // (asked of the scene, not the arrays: a process of a spread run may hold no particle).
+  const bool damage = solver.term("damage") != nullptr;
+  if (damage) fr.fields.push_back(scalar_field("damage", p.damage));
+  if (want("effective_strain") && damage)
     fr.fields.push_back(scalar_field("effective_strain", p.effective_strain));
   if (want("body")) fr.fields.push_back(scalar_field("body", p.body));
   if (want("material")) fr.fields.push_back(scalar_field("material", p.material));

@@ -146,7 +146,8 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
   append_bytes(box, lo);
   append_bytes(box, hi);
   const auto boxes = comm_.allgather(box);
-  // Send every process my particles within reach of its box, with their state.
+  // Send every process my particles within reach of its box, with their state (the fields the
+  // scene has: those of the full set, the same on every process even when one holds no particle).
   send_.assign(ranks, {});
   std::vector<std::vector<std::byte>> out(ranks);
   for (int r = 0; r < ranks; ++r) {
@@ -158,7 +159,7 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
         send_[r].push_back(static_cast<std::uint32_t>(i));
         append_bytes(out[r], p.id[i]);
         for_each_state_field<D>([&](const char*, auto field) {
-          if (!(p.*field).empty()) append_bytes(out[r], (p.*field)[i]);
+          if (!(all_.*field).empty()) append_bytes(out[r], (p.*field)[i]);
         });
       }
   }
@@ -166,7 +167,7 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
   // Append the ghosts process by process: fixed data from the scene's set, state from the owner.
   std::size_t record = sizeof(std::int64_t);
   for_each_state_field<D>([&](const char*, auto field) {
-    if (!(p.*field).empty()) record += sizeof(typename std::decay_t<decltype(p.*field)>::value_type);
+    if (!(all_.*field).empty()) record += sizeof(typename std::decay_t<decltype(p.*field)>::value_type);
   });
   received_.assign(ranks, 0);
   for (int r = 0; r < ranks; ++r) {
@@ -183,8 +184,8 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
       const auto k = static_cast<std::size_t>(id);
       Particles<D>::for_each_field([&](const char*, auto field) {
         auto& v = p.*field;
-        if (v.empty()) return;
         const auto& from = all_.*field;
+        if (v.empty() && from.empty()) return;  // not in this scene (or derived, none held yet)
         using T = typename std::decay_t<decltype(v)>::value_type;
         T value;
         if (from.empty())  // derived each step (e.g. the gradient correction): refreshed before use
@@ -195,7 +196,7 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
       });
       for_each_state_field<D>([&](const char*, auto field) {
         auto& v = p.*field;
-        if (!v.empty()) v.back() = read_bytes<typename std::decay_t<decltype(v)>::value_type>(at);
+        if (!(all_.*field).empty()) v.back() = read_bytes<typename std::decay_t<decltype(v)>::value_type>(at);
       });
       if (!p.flaw_begin.empty()) {
         p.flaw_strain.insert(p.flaw_strain.end(), all_.flaw_strain.begin() + all_.flaw_begin[k],

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "sim/core/reproducible_sum.hpp"
@@ -69,7 +70,8 @@ class PlateContact final : public Term<D> {
     total_power_ = reproducible_sum(power_.data(), p.owned(), 1, c.reduce);
     totals_.max_overlap = c.reduce.max(totals_.max_overlap);
     if (total_force_ > 0 && !totals_.first_contact) totals_.first_contact = c.time;
-    min_mass_ = *std::min_element(p.mass.begin(), p.mass.end());
+    min_mass_ = std::numeric_limits<double>::infinity();  // none held: no bound from here
+    for (double m : p.mass) min_mass_ = std::min(min_mass_, m);
     ++this->sweeps;
   }
   void after_step(const StepContext<D>&, double dt) override { totals_.work += total_power_ * dt; }
