@@ -72,8 +72,11 @@ foreach(ranks 2 3 4)
   else()
     set(parallel_labels mpi)
   endif()
+  # Under ASan (scripts/test-sanitize.sh) OpenMPI's leaks are suppressed by library name
+  # (scripts/lsan.supp), which needs whole stacks: the slow unwinder (about 10 s instead of 1).
   set_tests_properties(parallel_${ranks}_ranks PROPERTIES LABELS "${parallel_labels}" TIMEOUT 300
-                       ENVIRONMENT OMP_NUM_THREADS=1)
+                       ENVIRONMENT OMP_NUM_THREADS=1
+                       ENVIRONMENT_MODIFICATION ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0)
 endforeach()
 
 # `sphfrac run` under mpirun through the command line (tests/parallel/mpi_cli_test.sh): every frame
