@@ -40,6 +40,18 @@ find_package(Zoltan CONFIG REQUIRED)
 # The OpenMPI build of HDF5 (libhdf5-openmpi-dev, found through h5pcc), so that frames can later
 # be written collectively; it reads and writes the same files as the serial library.
 set(HDF5_PREFER_PARALLEL TRUE)
+# A build directory configured before this switch has the serial h5cc and libraries in its cache,
+# which FindHDF5 would keep: forget them once so that it finds h5pcc.
+find_program(SPHFRAC_H5PCC h5pcc)
+if(SPHFRAC_H5PCC AND DEFINED CACHE{HDF5_C_COMPILER_EXECUTABLE}
+   AND NOT HDF5_C_COMPILER_EXECUTABLE STREQUAL SPHFRAC_H5PCC)
+  get_cmake_property(cached CACHE_VARIABLES)
+  foreach(variable IN LISTS cached)
+    if(variable MATCHES "^HDF5_")
+      unset(${variable} CACHE)
+    endif()
+  endforeach()
+endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
 if(NOT HDF5_IS_PARALLEL)
   message(FATAL_ERROR "sphfrac needs the parallel (OpenMPI) HDF5: apt-get install libhdf5-openmpi-dev")
