@@ -64,13 +64,16 @@ MpiSession::MpiSession() {
   int provided = 0;
   check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
   g_active = true;
-  if (provided < MPI_THREAD_FUNNELED) {
+  try {
+    if (provided < MPI_THREAD_FUNNELED)
+      throw std::runtime_error("MPI_Init_thread: this MPI does not provide MPI_THREAD_FUNNELED");
+    // Errors as return codes (check() turns them into exceptions) instead of MPI's immediate abort.
+    check(MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN), "MPI_Comm_set_errhandler");
+  } catch (...) {
+    g_active = false;  // no destructor runs for a constructor that throws
     MPI_Finalize();
-    g_active = false;
-    throw std::runtime_error("MPI_Init_thread: this MPI does not provide MPI_THREAD_FUNNELED");
+    throw;
   }
-  // Errors as return codes (check() turns them into exceptions) instead of MPI's immediate abort.
-  check(MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN), "MPI_Comm_set_errhandler");
 }
 
 MpiSession::~MpiSession() {
