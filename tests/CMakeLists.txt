@@ -95,3 +95,6 @@ set_tests_properties(mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_resume mpi_cli_kill
 # The killed-process test finds the run's processes by their command line: alone, not beside the
 # other runs of the same test.
 set_tests_properties(mpi_cli_killed_process PROPERTIES RUN_SERIAL TRUE)
+# Under ASan, whole stacks for OpenMPI's suppressed leaks, as for parallel_N_ranks above.
+set_tests_properties(mpi_cli_disc_2 mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_resume mpi_cli_killed_process
+                     PROPERTIES ENVIRONMENT_MODIFICATION ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0)
