@@ -73,8 +73,11 @@ foreach(ranks 2 3 4)
   else()
     set(parallel_labels mpi)
   endif()
+  # Under ASan (scripts/test-sanitize.sh) OpenMPI's leaks are suppressed by library name
+  # (scripts/lsan.supp), which needs whole stacks: the slow unwinder (about 10 s instead of 1).
   set_tests_properties(parallel_${ranks}_ranks PROPERTIES LABELS "${parallel_labels}" TIMEOUT 300
-                       ENVIRONMENT OMP_NUM_THREADS=1)
+                       ENVIRONMENT OMP_NUM_THREADS=1
+                       ENVIRONMENT_MODIFICATION ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0)
 endforeach()
 
 # `sphfrac run` under mpirun through the command line (tests/parallel/mpi_cli_test.sh): every frame
@@ -93,3 +96,6 @@ set_tests_properties(mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_resume mpi_cli_kill
 # The killed-process test finds the run's processes by their command line: alone, not beside the
 # other runs of the same test.
 set_tests_properties(mpi_cli_killed_process PROPERTIES RUN_SERIAL TRUE)
+# Under ASan, whole stacks for OpenMPI's suppressed leaks, as for parallel_N_ranks above.
+set_tests_properties(mpi_cli_disc_2 mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_resume mpi_cli_killed_process
+                     PROPERTIES ENVIRONMENT_MODIFICATION ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0)
