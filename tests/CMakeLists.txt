@@ -74,10 +74,11 @@ foreach(ranks 2 3 4)
     set(parallel_labels mpi)
   endif()
   # Under ASan (scripts/test-sanitize.sh) OpenMPI's leaks are suppressed by library name
-  # (scripts/lsan.supp), which needs whole stacks: the slow unwinder (about 10 s instead of 1).
+  # (scripts/lsan.supp), which needs whole stacks: the slow unwinder (about 10 s instead of 1),
+  # appended with ":" (path_list_append), the separator ASAN_OPTIONS uses.
   set_tests_properties(parallel_${ranks}_ranks PROPERTIES LABELS "${parallel_labels}" TIMEOUT 300
                        ENVIRONMENT OMP_NUM_THREADS=1
-                       ENVIRONMENT_MODIFICATION ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0)
+                       ENVIRONMENT_MODIFICATION ASAN_OPTIONS=path_list_append:fast_unwind_on_malloc=0)
 endforeach()
 
 # `sphfrac run` under mpirun through the command line (tests/parallel/mpi_cli_test.sh): every frame
@@ -88,14 +89,15 @@ set(MPI_CLI_TEST bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel/mpi_cli_test.sh $<TAR
 add_test(NAME mpi_cli_disc_2 COMMAND ${MPI_CLI_TEST} same 2)
 add_test(NAME mpi_cli_disc_3_4 COMMAND ${MPI_CLI_TEST} same 3 4)
 add_test(NAME mpi_cli_sphere COMMAND ${MPI_CLI_TEST} sphere 1 2 3 4)
+add_test(NAME mpi_cli_more_processes_than_particles COMMAND ${MPI_CLI_TEST} tiny 6)
 add_test(NAME mpi_cli_resume COMMAND ${MPI_CLI_TEST} resume)
 add_test(NAME mpi_cli_killed_process COMMAND ${MPI_CLI_TEST} kill)
 set_tests_properties(mpi_cli_disc_2 PROPERTIES LABELS "unit;mpi" TIMEOUT 600)
-set_tests_properties(mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_resume mpi_cli_killed_process
-                     PROPERTIES LABELS mpi TIMEOUT 900)
+set_tests_properties(mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_more_processes_than_particles mpi_cli_resume
+                     mpi_cli_killed_process PROPERTIES LABELS mpi TIMEOUT 900)
 # The killed-process test finds the run's processes by their command line: alone, not beside the
 # other runs of the same test.
 set_tests_properties(mpi_cli_killed_process PROPERTIES RUN_SERIAL TRUE)
 # Under ASan, whole stacks for OpenMPI's suppressed leaks, as for parallel_N_ranks above.
-set_tests_properties(mpi_cli_disc_2 mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_resume mpi_cli_killed_process
-                     PROPERTIES ENVIRONMENT_MODIFICATION ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0)
+set_tests_properties(mpi_cli_disc_2 mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_more_processes_than_particles
+                     mpi_cli_resume mpi_cli_killed_process PROPERTIES ENVIRONMENT_MODIFICATION ASAN_OPTIONS=path_list_append:fast_unwind_on_malloc=0)

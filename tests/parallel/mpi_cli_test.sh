@@ -3,6 +3,7 @@
 #   same RANKS...   the paper disc (every paper term, 600 particles, 0.1 ms) on each rank count:
 #                   every frame h5diff-equal to the run alone
 #   sphere RANKS... the same for a small 3D sphere
+#   tiny RANKS...   the disc at 4 particles: more processes than particles (some hold none)
 #   resume          a run on 2 processes stopped by SIGTERM, resumed on 3, and one on 3 stopped and
 #                   resumed alone: final frames equal to the uninterrupted run
 #   kill            kill -9 of one process of a 2-process run: the run ends with a message, the
@@ -40,8 +41,12 @@ DISC=("$SRC/cases/paper/disc.toml" --set target_count=600 --set time.end=1e-4 --
 SPHERE=("$SRC/tests/parallel/sphere_small.toml" -q)
 
 case "$MODE" in
-  same | sphere)
-    if [[ $MODE == same ]]; then ARGS=("${DISC[@]}"); else ARGS=("${SPHERE[@]}"); fi
+  same | sphere | tiny)
+    case $MODE in
+      same) ARGS=("${DISC[@]}") ;;
+      sphere) ARGS=("${SPHERE[@]}") ;;
+      tiny) ARGS=("$SRC/cases/paper/disc.toml" --set target_count=4 --set time.end=2e-5 --set output.every=5e-6 -q) ;;
+    esac
     "$SPHFRAC" run "${ARGS[@]}" -o "$WORK/alone" --checkpoint-every -1 > "$WORK/alone.log"
     for n in "$@"; do
       "${MPI[@]}" -np "$n" "$SPHFRAC" run "${ARGS[@]}" -o "$WORK/np$n" --checkpoint-every -1 > "$WORK/np$n.log" \
