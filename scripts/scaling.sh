@@ -23,14 +23,14 @@ CASES=(
 )
 CONFIGS=("1 1" "1 2" "2 1")  # processes threads
 
-run_one() {  # scene-args processes threads json
-  local args=$1 procs=$2 threads=$3 json=$4
+run_one() {  # scene-args processes threads json [output-dir]
+  local args=$1 procs=$2 threads=$3 json=$4 out=${5:-$WORK/run}
   # shellcheck disable=SC2086
   if [[ $procs == 1 ]]; then
-    OMP_NUM_THREADS=$threads "$SPHFRAC" run $args -o "$WORK/run" -q --overwrite --checkpoint-every -1 \
+    OMP_NUM_THREADS=$threads "$SPHFRAC" run $args -o "$out" -q --overwrite --checkpoint-every -1 \
       --set output.every=0 --set 'output.times=[]' --threads "$threads" --summary-json "$json" > /dev/null
   else
-    OMP_NUM_THREADS=$threads "${MPI[@]}" -np "$procs" -x OMP_NUM_THREADS "$SPHFRAC" run $args -o "$WORK/run" \
+    OMP_NUM_THREADS=$threads "${MPI[@]}" -np "$procs" -x OMP_NUM_THREADS "$SPHFRAC" run $args -o "$out" \
       -q --overwrite --checkpoint-every -1 --set output.every=0 --set 'output.times=[]' --threads "$threads" \
       --summary-json "$json" > /dev/null
   fi
@@ -58,8 +58,31 @@ for c in "${CASES[@]}"; do
   done
 done
 
+# The machine's own ceiling: two independent one-thread runs at once against one alone (2.0 when
+# the two cores are two full cores; less when they share one, or the host is busy).
+CEIL_ARGS=${CASES[0]#*|}
+for r in $(seq "$REPEATS"); do
+  echo "ceiling: one run alone, then two at once, repeat $r" >&2
+  run_one "$CEIL_ARGS" 1 1 "$WORK/alone-$r.json"
+  (run_one "$CEIL_ARGS" 1 1 "$WORK/pairA-$r.json" "$WORK/runA" &
+    run_one "$CEIL_ARGS" 1 1 "$WORK/pairB-$r.json" "$WORK/runB"
+    wait)
+done
+
 {
   cat "$WORK/head.md"
+  alone=$(for f in "$WORK"/alone-*.json; do jq '.step_seconds / .steps_this_run' "$f"; done | median)
+  pair=$(for f in "$WORK"/pairA-*.json "$WORK"/pairB-*.json; do jq '.step_seconds / .steps_this_run' "$f"; done | median)
+  printf 'The ceiling this machine allowed during the measurement: two independent one-thread runs of the\n'
+  printf 'disc at once took %.3g ms a step each, one alone %.3g ms: a throughput of **%.2f** cores (2.00 on\n' \
+    "$(echo "1000 * $pair" | bc -l)" "$(echo "1000 * $alone" | bc -l)" "$(echo "2 * $alone / $pair" | bc -l)"
+  printf 'two full, idle cores). No speed-up below can exceed it.' 
+  if (($(echo "2 * $alone / $pair > 2.05" | bc -l))); then
+    printf ' Above 2 it is not a ceiling: the host load changed between the runs, and the speed-ups below\n'
+    printf 'carry the same uncertainty (these virtual cores are shared with other machines).'
+  fi
+  printf '\n\n'
+
   echo "| case | processes x threads | particles | steps | ms a step (median) | speed-up over 1 x 1 | ghost exchange share of the step | ghosts at the end (per particle, all processes) |"
   echo "|---|---|---:|---:|---:|---:|---:|---:|"
   for c in "${CASES[@]}"; do
