@@ -247,8 +247,13 @@ int run_command(const RunArgs& a) {
     std::cerr << "\nsphfrac run: bad scene: " << e.what() << "\n";
     return 2;
   } catch (const sim::SolverError& e) {
-    std::cerr << "\nsphfrac run: stopped: " << e.what()
-              << "\n  the run file ends with the last state that passed the health checks\n";
+    // Spread over processes, each says what it found among its own particles.
+    const std::string who =
+        world.size() > 1 ? fmt::format(" (process {} of {})", world.rank(), world.size()) : "";
+    std::cerr << "\nsphfrac run: stopped" << who << ": " << e.what()
+              << (world.rank() == 0
+                      ? "\n  the run file ends with the last state that passed the health checks\n"
+                      : "\n");
     return 1;
   }
   return 0;

@@ -6,6 +6,8 @@
 #   tiny RANKS...   the disc at 4 particles: more processes than particles (some hold none)
 #   resume          a run on 2 processes stopped by SIGTERM, resumed on 3, and one on 3 stopped and
 #                   resumed alone: final frames equal to the uninterrupted run
+#   health          a scene that fails a health check (cases/stability/unstable_cfl.toml) on 2
+#                   processes: both stop at the same step, the last good frame as the run alone's
 #   kill            kill -9 of one process of a 2-process run: the run ends with a message, the
 #                   restart data is intact, and resuming on 1 process ends as the uninterrupted run
 # Usage: mpi_cli_test.sh SPHFRAC MPIEXEC SOURCE_DIR MODE [RANKS...]
@@ -85,6 +87,17 @@ case "$MODE" in
     stop_and_resume 2 3
     stop_and_resume 3 1
     stop_and_resume 1 2
+    ;;
+  health)
+    SCENE=("$SRC/cases/stability/unstable_cfl.toml" -q --checkpoint-every -1)
+    code=0
+    "$SPHFRAC" run "${SCENE[@]}" -o "$WORK/alone" > "$WORK/alone.log" 2>&1 || code=$?
+    [[ $code == 1 ]] || fail "the scene alone should stop with exit code 1, got $code"
+    code=0
+    "${MPI[@]}" -np 2 "$SPHFRAC" run "${SCENE[@]}" -o "$WORK/np2" > "$WORK/np2.log" 2>&1 || code=$?
+    [[ $code != 0 ]] || fail "the run on 2 processes did not stop"
+    grep -c "stopped (process" "$WORK/np2.log" | grep -q '^2$' || { cat "$WORK/np2.log"; fail "not both processes stopped"; }
+    same_last_frame "$WORK/alone" "$WORK/np2"
     ;;
   kill)
     LONG=("$SRC/cases/paper/disc.toml" --set target_count=600 --set time.end=4e-4 -q)
