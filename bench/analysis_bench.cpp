@@ -40,6 +40,9 @@ void BM_LabelFragments(benchmark::State& state) {
 }
 // range(0) = lattice side, range(1) = 1 if the spacing is known, 0 to estimate it (kd-tree).
 BENCHMARK(BM_LabelFragments)->Args({1000, 1})->Args({1000, 0})->Unit(benchmark::kMillisecond)->Iterations(3);
+// 10^7 particles (issue 15: the analysis of a multi-process run's snapshot on one node, target
+// under 20 s; 2D lattice, 4 neighbours within 1.5 dx): about 1 GB, one iteration.
+BENCHMARK(BM_LabelFragments)->Args({3163, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The whole snapshot analysis: labels, per-fragment properties and hulls, statistics.
 void BM_Analyze(benchmark::State& state) {
