@@ -269,16 +269,10 @@ StepInfo Solver<D>::advance() {
 
 template <int D>
 void Solver<D>::restore_last_good() {
-  if (!last_good_.valid) return;         // no step taken yet: the state is the initial one
-  const std::size_t owned = p_.owned();  // the same before and after the step (nothing migrates)
+  if (!last_good_.valid) return;  // no step taken yet: the state is the initial one
   for_each_state_field<D>([&](const char*, auto field) { (p_.*field).swap(last_good_.p.*field); });
-  if (halo_) {  // the ghosts may have changed since the copy: choose them again, from the owners
-    Particles<D>::for_each_field([&](const char*, auto field) {
-      if (!(p_.*field).empty()) (p_.*field).resize(owned);
-    });
-    p_.ghosts = 0;
-    halo_->rebuild(p_, setup_.kernel.support());
-  }
+  // The ghosts may have changed since the copy: choose them again, from the owners.
+  if (halo_) halo_->rebuild(p_, setup_.kernel.support());
   for (auto& t : terms_) t->restore_last_good();
   last_good_.valid = false;
   time_ = last_good_.time;
@@ -375,13 +369,7 @@ void Solver<D>::load_state(const io::RestartState& s) {
       unflatten(it->second, v);
     }
   });
-  if (halo_) {  // ghosts with the loaded state, from their owners
-    Particles<D>::for_each_field([&](const char*, auto field) {
-      if (!(p_.*field).empty()) (p_.*field).resize(owned);
-    });
-    p_.ghosts = 0;
-    halo_->rebuild(p_, setup_.kernel.support());
-  }
+  if (halo_) halo_->rebuild(p_, setup_.kernel.support());  // ghosts with the loaded state, from their owners
   const double time = scalar("solver.time"), last_dt = scalar("solver.last_dt"),
                steps = scalar("solver.steps"), dt0 = scalar("solver.dt0");
   if (!(time >= 0) || !(last_dt >= 0) || !(dt0 >= 0) || !(steps >= 0 && steps <= 9.0e15) ||

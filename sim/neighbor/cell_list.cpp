@@ -87,8 +87,7 @@ void CellList<D>::find(const std::vector<Vec<D>>& x, double radius, PairIndex& o
     out.j.clear();
     return;
   }
-  // With ghosts, the id order (owned and ghosts are each ascending: a merge would do, a sort is
-  // simpler and runs only when the candidates are searched).
+  // With ghosts, the id order (a sort: it runs only when the candidates are searched).
   const bool by_id = layout.any(n);
   const std::size_t owned = by_id ? layout.owned : n;
   if (by_id) {

@@ -39,7 +39,7 @@ inline void counts_to_offsets(std::vector<std::uint32_t>& offset) {
 /// two ghosts are left out (nobody sums over them). Without ghosts the index order is the id order
 /// (particles are never reordered), and the search runs as it always did.
 struct GhostLayout {
-  const std::int64_t* id = nullptr;  ///< the particles' ids (owned ascending, then ghosts ascending)
+  const std::int64_t* id = nullptr;  ///< the particles' ids (in any order)
   std::size_t owned = 0;             ///< particles [0, owned) are owned, the rest ghosts
   std::uint64_t version = 0;         ///< changes whenever the set of ghosts changes
   bool any(std::size_t n) const { return id && owned < n; }
@@ -53,7 +53,6 @@ class NeighborSearch {
   virtual void build(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, NeighborList<D>& out) = 0;
   /// The layout of the next builds (set again whenever the ghosts change; none by default).
   void set_layout(const GhostLayout& layout) { layout_ = layout; }
-  const GhostLayout& layout() const { return layout_; }
 
  protected:
   GhostLayout layout_;

@@ -24,11 +24,6 @@ class VerletList final : public NeighborSearch<D> {
   CellList<D> cells_;
   double skin_fraction_;
 
- public:
-  /// The skin of the last search (m): the ghosts a process holds must reach this far (sim/parallel).
-  double skin() const { return skin_; }
-
- private:
   double searched_support_ = 0;        ///< the support the candidates were found for
   std::uint64_t searched_layout_ = 0;  ///< GhostLayout::version they were found for
   double skin_ = 0;

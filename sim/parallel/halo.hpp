@@ -57,7 +57,8 @@ class Halo : public Processes {
   /// were chosen, choose them again with their owners' state and return true; otherwise do
   /// nothing and return false.
   virtual bool update(Particles<D>& p, double support) = 0;
-  /// Drop the ghosts and choose them again now (after a rollback).
+  /// Drop the ghosts and choose them again now, from the owned particles' state (after a rollback
+  /// or a loaded state, when arrays past the owned ones may be of an older layout).
   virtual void rebuild(Particles<D>& p, double support) = 0;
   /// Copy the owners' values of these fields into the ghosts.
   virtual void refresh(std::initializer_list<FieldBytes> fields) = 0;

@@ -122,7 +122,9 @@ void MpiHalo<D>::distribute(Particles<D>& p, double support) {
 
 template <int D>
 void MpiHalo<D>::drop_ghosts(Particles<D>& p) const {
-  const std::size_t owned = p.owned();
+  // The owned count is fixed (nothing migrates): after a rollback or a load the arrays may have
+  // lengths of different layouts, their first `owned` entries are always the owned particles'.
+  const std::size_t owned = first_ghost_;
   Particles<D>::for_each_field([&](const char*, auto field) {
     if (!(p.*field).empty()) (p.*field).resize(owned);
   });
@@ -289,13 +291,6 @@ std::vector<double> MpiHalo<D>::gather_by_id(const std::vector<std::int64_t>& id
     for (std::size_t c = 0; c < components; ++c) out[id * components + c] = read_bytes<double>(at);
   }
   return out;
-}
-
-template <int D>
-std::size_t MpiHalo<D>::ghosts_sent() const {
-  std::size_t total = 0;
-  for (const auto& s : send_) total += s.size();
-  return total;
 }
 
 template class MpiHalo<2>;

@@ -32,8 +32,7 @@ class MpiHalo final : public Halo<D> {
   double min(double local) const override { return comm_.min(local); }
   double max(double local) const override { return comm_.max(local); }
 
-  /// Ghosts held now, and how many were sent to other processes (counted once per receiver).
-  std::size_t ghosts_sent() const;
+  /// How many times the ghosts were chosen (at the start, then whenever something moved too far).
   std::int64_t selections() const { return selections_; }
 
  private:

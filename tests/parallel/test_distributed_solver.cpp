@@ -70,7 +70,7 @@ TEST(DistributedSolver, PaperDiscOnSeveralProcessesIsBitIdenticalToOne) {
   if (comm.size() > 1) {
     EXPECT_GT(spread->particles().ghosts, 0u);
     EXPECT_LT(spread->particles().owned(), alone->particles().size());
-    EXPECT_GE(halo_view->selections(), 1);
+    EXPECT_GE(halo_view->selections(), 2) << "the test should cover ghosts chosen again during the run";
   }
   const auto gathered = comm.gather_to_root(owned_state(spread->particles()));
   if (comm.rank() == 0) {
