@@ -87,6 +87,9 @@ void write_summary_json(const std::string& path, const sim::Scene& scene, const 
       {"parallel_steps", s.parallel_steps},
       {"processes", s.processes},
       {"ghost_fraction", s.ghost_fraction},
+      {"ghost_selections", s.ghost_selections},
+      {"recuts", s.recuts},
+      {"migrated", s.migrated},
       {"time_by_part", parts},
       {"limiter_steps", limiters},
       {"energy_dissipated", -s.energy_drift},  // (E_0 + W_contact - E_end) / E_0
@@ -220,9 +223,9 @@ int run_command(const RunArgs& a) {
                          : std::string());
     if (s.processes > 1)
       std::cout << fmt::format(
-          "  processes: {} (Zoltan RCB shares, fixed for the run); ghosts at the end {:.0f} % of the "
-          "particles, summed over the processes\n",
-          s.processes, 100 * s.ghost_fraction);
+          "  processes: {} (Zoltan RCB shares); ghosts at the end {:.0f} % of the particles, summed over "
+          "the processes, chosen {} times; domains cut again {} times, {} particles migrated\n",
+          s.processes, 100 * s.ghost_fraction, s.ghost_selections, s.recuts, s.migrated);
     if (s.first_contact)
       std::cout << fmt::format(
           "  first plate contact at t = {:.4g} ms; max penetration {:.3g} of the spacing\n",

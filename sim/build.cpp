@@ -154,9 +154,6 @@ std::unique_ptr<Solver<D>> build_solver(const Scene& scene, std::unique_ptr<Halo
   }
   auto terms = make_terms<D>(scene, p);
   auto search = std::make_unique<VerletList<D>>(setup.box);
-  if (halo && setup.box.any())
-    throw std::invalid_argument(
-        "a periodic domain cannot be spread over several processes yet (run it without mpirun)");
   return std::make_unique<Solver<D>>(std::move(p), std::move(setup), std::move(terms), std::move(search),
                                      std::move(halo));
 }

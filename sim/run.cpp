@@ -348,6 +348,10 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     s.processes = opt.processes->size();
     s.ghost_fraction = processes->sum(static_cast<double>(solver->particles().ghosts)) /
                        std::max<double>(1, static_cast<double>(s.particles));
+    const HaloCounts counts = solver->halo()->counts();
+    s.ghost_selections = counts.selections;
+    s.recuts = counts.recuts;
+    s.migrated = counts.migrated;
   }
   s.wall_seconds = std::chrono::duration<double>(clock::now() - wall0).count();
   return s;

@@ -73,14 +73,17 @@ struct RunSummary {
   double wall_seconds = 0;
   double health_seconds = 0;  ///< of step_seconds: the solver's health checks and last-good copy
   // wall_seconds split by what the run loop does (the small rest: the loop's own bookkeeping)
-  double setup_seconds = 0;         ///< scene to solver, output file created
-  double step_seconds = 0;          ///< inside Solver::step (the solver's parts: time_by_part)
-  double frame_seconds = 0;         ///< writing frames (including the first and the last) and closing
-  double row_seconds = 0;           ///< diagnostics and time-series rows
-  double checkpoint_seconds = 0;    ///< writing restart data
-  std::int64_t parallel_steps = 0;  ///< steps that ran on more than one thread
-  int processes = 1;                ///< MPI processes the run was spread over
-  double ghost_fraction = 0;        ///< ghosts held at the end, over all processes, per particle
+  double setup_seconds = 0;           ///< scene to solver, output file created
+  double step_seconds = 0;            ///< inside Solver::step (the solver's parts: time_by_part)
+  double frame_seconds = 0;           ///< writing frames (including the first and the last) and closing
+  double row_seconds = 0;             ///< diagnostics and time-series rows
+  double checkpoint_seconds = 0;      ///< writing restart data
+  std::int64_t parallel_steps = 0;    ///< steps that ran on more than one thread
+  int processes = 1;                  ///< MPI processes the run was spread over
+  double ghost_fraction = 0;          ///< ghosts held at the end, over all processes, per particle
+  std::int64_t ghost_selections = 0;  ///< times the ghosts were chosen (MpiHalo)
+  std::int64_t recuts = 0;            ///< times the domains were cut again (RebalanceRule)
+  std::int64_t migrated = 0;          ///< particles that changed process at those cuts
   double physical_time = 0;
   double end_time = 0, spacing = 0;  ///< the scene's, for messages
   double initial_energy = 0, final_energy = 0, contact_work = 0;

@@ -34,7 +34,7 @@ Solver<D>::Solver(Particles<D> particles, SolverSetup<D> setup, std::vector<std:
     if (auto* v = dynamic_cast<ArtificialViscosity<D>*>(t.get())) viscosity_ = v;
     if (auto* a = dynamic_cast<ArtificialStress<D>*>(t.get())) artificial_stress_ = a;
   }
-  if (halo_) halo_->distribute(p_, setup_.kernel.support());
+  if (halo_) halo_->distribute(p_, setup_.kernel.support(), setup_.box);
   evaluate_forces();
   set_health_references();
 }
@@ -82,10 +82,7 @@ double seconds_since(Clock::time_point& t0) {
 }  // namespace
 
 template <int D>
-void Solver<D>::evaluate_forces() {
-  ++state_version_;
-  const ScopedThreads threads(tuner_.threads());
-  if (term_seconds_.size() != terms_.size()) term_seconds_.assign(terms_.size(), 0.0);
+void Solver<D>::find_neighbours() {
   auto t0 = Clock::now();
   std::string search_error;
   try {
@@ -100,6 +97,15 @@ void Solver<D>::evaluate_forces() {
          "the particles no longer fit the neighbour search (debris flown far, or too many particles)");
   }
   search_seconds_ += seconds_since(t0);
+}
+
+template <int D>
+void Solver<D>::evaluate_forces() {
+  ++state_version_;
+  const ScopedThreads threads(tuner_.threads());
+  if (term_seconds_.size() != terms_.size()) term_seconds_.assign(terms_.size(), 0.0);
+  find_neighbours();
+  auto t0 = Clock::now();
   const std::size_t n = p_.size();
   const bool elastic = !p_.S.empty();
   // Core: equation of state and the stress the particles carry, before any damage.
@@ -196,6 +202,18 @@ StepInfo Solver<D>::step() {
 
 template <int D>
 StepInfo Solver<D>::advance() {
+  // Spread over processes: the domains cut again when they have grown uneven, before anything of
+  // the step is computed (every derived field is current and travels with its particle). The last
+  // good copy below is then of the new layout.
+  if (halo_) {
+    auto cut0 = Clock::now();
+    const bool cut = halo_->rebalance(p_, setup_.kernel.support(), pairs_);
+    rebalance_seconds_ += seconds_since(cut0);
+    if (cut) {
+      last_good_.valid = false;  // of the old layout; the state now is the last good one
+      find_neighbours();
+    }
+  }
   // The state that passed the last health check (copies into existing capacity: no allocation).
   // Only the state proper: restore_last_good() recomputes what derives from it.
   const auto copy0 = std::chrono::steady_clock::now();
@@ -568,6 +586,7 @@ std::vector<std::pair<std::string, double>> Solver<D>::time_by_part() const {
     parts.emplace_back(terms_[q]->name(), term_seconds_[q]);
   parts.emplace_back("integration", integrate_seconds_);
   if (halo_) parts.emplace_back("ghost exchange", halo_seconds_);
+  if (halo_) parts.emplace_back("rebalance", rebalance_seconds_);
   return parts;
 }
 

@@ -89,6 +89,8 @@ class Solver {
   const ThreadTuner& thread_tuner() const { return tuner_; }
 
   const Particles<D>& particles() const { return p_; }
+  /// The processes the run is spread over (null on one process).
+  const Halo<D>* halo() const { return halo_.get(); }
   /// For changing the state by hand (then call evaluate_forces()); drops the cached diagnostics
   /// when called, so a write through a reference kept from an earlier call needs evaluate_forces().
   Particles<D>& particles() {
@@ -142,6 +144,8 @@ class Solver {
 
  private:
   StepInfo advance();  ///< the step itself, on the current thread count
+  /// The neighbour pairs of the current positions and layout (a failure stops every process).
+  void find_neighbours();
   void check_health() const;
   void set_health_references();  ///< E_0 and the bounding region, from the current state
   [[noreturn]] void stop(const std::string& check, std::size_t index, const std::string& quantity,
@@ -186,7 +190,8 @@ class Solver {
   // Wall-clock accounting (a few clock reads per step, nothing per particle).
   double search_seconds_ = 0, core_seconds_ = 0, forces_pass_seconds_ = 0, rates_pass_seconds_ = 0,
          integrate_seconds_ = 0;
-  double halo_seconds_ = 0;  ///< choosing and refreshing ghosts (a run on several processes)
+  double halo_seconds_ = 0;       ///< choosing and refreshing ghosts (a run on several processes)
+  double rebalance_seconds_ = 0;  ///< judging the domains, cutting them again and migrating
   std::vector<double> term_seconds_;
   // Health-check references: the bounding region and E_0 of the state the first step starts from
   // (set at construction, and again before the first step), and dt_0 (the first step's).

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "sim/core/reduction.hpp"
+#include "sim/neighbor/neighbor_list.hpp"
+#include "sim/neighbor/periodic_box.hpp"
 #include "sim/particles/particles.hpp"
 
 namespace sim {
@@ -46,17 +48,30 @@ class Processes : public Reduction {
   virtual bool root() const = 0;
 };
 
+/// How often a halo did what (for the run's summary), summed over the processes.
+struct HaloCounts {
+  std::int64_t selections = 0;  ///< ghosts chosen (at the start, then whenever something moved too far)
+  std::int64_t recuts = 0;      ///< domains cut again from the particles' positions and work
+  std::int64_t migrated = 0;    ///< particles that changed process at those cuts
+};
+
 template <int D>
 class Halo : public Processes {
  public:
   /// Keep only this process's share of the particles (each process starts from the same full set,
   /// made by every process from the scene), then add its ghosts: every other process's particle
-  /// within the kernel support plus the halo's skin of one of this process's particles.
-  virtual void distribute(Particles<D>& p, double support) = 0;
+  /// within the kernel support plus the halo's skin of one of this process's particles (nearest
+  /// image on the box's periodic axes).
+  virtual void distribute(Particles<D>& p, double support, const PeriodicBox<D>& box) = 0;
   /// After a drift: when any particle anywhere has moved more than half the skin since the ghosts
-  /// were chosen, choose them again with their owners' state and return true; otherwise do
+  /// were chosen, choose them again with their owners' values and return true; otherwise do
   /// nothing and return false.
   virtual bool update(Particles<D>& p, double support) = 0;
+  /// At the start of a step (every derived field current, `pairs` those of the current layout):
+  /// when the halo's rule says the domains have grown uneven, cut them again from the particles'
+  /// positions and work, move every particle whose process changed (all its values), choose the
+  /// ghosts again and return true: the neighbour pairs must then be found again. Collective.
+  virtual bool rebalance(Particles<D>& p, double support, const NeighborList<D>& pairs) = 0;
   /// Drop the ghosts and choose them again now, from the owned particles' state (after a rollback
   /// or a loaded state, when arrays past the owned ones may be of an older layout).
   virtual void rebuild(Particles<D>& p, double support) = 0;
@@ -64,6 +79,8 @@ class Halo : public Processes {
   virtual void refresh(std::initializer_list<FieldBytes> fields) = 0;
   /// Changes whenever the set of ghosts changes (GhostLayout::version).
   virtual std::uint64_t version() const = 0;
+  /// Collective.
+  virtual HaloCounts counts() const = 0;
 };
 
 }  // namespace sim

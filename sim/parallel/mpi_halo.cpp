@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -25,23 +26,50 @@ T read_bytes(const std::byte*& in) {
   return value;
 }
 
-/// Squared distance from x to the box [lo, hi] (0 inside; an empty box, lo > hi, is infinitely far).
+/// Keep rows `rows` (indices, in the order given) of every field and of the flaw lists.
 template <int D>
-double distance2(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
-  double d2 = 0;
-  for (int a = 0; a < D; ++a) {
-    if (lo[a] > hi[a]) return std::numeric_limits<double>::infinity();
-    const double d = std::max({lo[a] - x[a], 0.0, x[a] - hi[a]});
-    d2 += d * d;
+void keep_rows(Particles<D>& p, const std::vector<std::size_t>& rows) {
+  Particles<D>::for_each_field([&](const char*, auto field) {
+    auto& v = p.*field;
+    if (v.empty()) return;
+    std::decay_t<decltype(v)> kept;
+    kept.reserve(rows.size());
+    for (std::size_t i : rows) kept.push_back(v[i]);
+    v = std::move(kept);
+  });
+  if (!p.flaw_begin.empty()) {
+    std::vector<std::uint32_t> begin{0};
+    std::vector<double> strain;
+    for (std::size_t i : rows) {
+      strain.insert(strain.end(), p.flaw_strain.begin() + p.flaw_begin[i],
+                    p.flaw_strain.begin() + p.flaw_begin[i + 1]);
+      begin.push_back(static_cast<std::uint32_t>(strain.size()));
+    }
+    p.flaw_begin = std::move(begin);
+    p.flaw_strain = std::move(strain);
   }
-  return d2;
+}
+
+/// Every process's owner for this process's points (Zoltan's cut), and the rows each keeps.
+template <int D>
+std::vector<int> owners(const Communicator& comm, const Particles<D>& p, std::size_t begin, std::size_t end,
+                        const std::vector<double>& work) {
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::int64_t> ids;
+  for (std::size_t i = begin; i < end; ++i) {
+    std::array<double, 3> x{};
+    for (int a = 0; a < D; ++a) x[a] = p.x[i][a];
+    points.push_back(x);
+    ids.push_back(p.id[i]);
+  }
+  return partition_rcb(comm, points, ids, work);
 }
 
 }  // namespace
 
 template <int D>
-MpiHalo<D>::MpiHalo(const Communicator& comm, double skin_fraction)
-    : comm_(comm), skin_fraction_(skin_fraction) {}
+MpiHalo<D>::MpiHalo(const Communicator& comm, double skin_fraction, RebalanceRule rule)
+    : comm_(comm), skin_fraction_(skin_fraction), rule_(rule) {}
 
 template <int D>
 double MpiHalo<D>::sum(double local) const {
@@ -63,26 +91,92 @@ bool MpiHalo<D>::any(bool failed_here) const {
 }
 
 template <int D>
-void MpiHalo<D>::distribute(Particles<D>& p, double support) {
+HaloCounts MpiHalo<D>::counts() const {
+  return {selections_, recuts_, comm_.sum(migrated_)};
+}
+
+template <int D>
+double MpiHalo<D>::distance2_to_box(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) const {
+  // 0 inside; an empty box (lo > hi: a process that owns nothing) is infinitely far. On a periodic
+  // axis the nearest image counts, as in the neighbour search.
+  double d2 = 0;
+  for (int a = 0; a < D; ++a) {
+    if (lo[a] > hi[a]) return std::numeric_limits<double>::infinity();
+    auto gap = [&](double c) { return std::max({lo[a] - c, 0.0, c - hi[a]}); };
+    double d = gap(x[a]);
+    if (box_.periodic[a]) {
+      const double length = box_.max[a] - box_.min[a];
+      d = std::min({d, gap(x[a] - length), gap(x[a] + length)});
+    }
+    d2 += d * d;
+  }
+  return d2;
+}
+
+template <int D>
+void MpiHalo<D>::agree_on_fields(const Particles<D>& p) {
+  // A process that holds no particle has every array empty, yet must pack and unpack what the
+  // others hold: the fields present anywhere, agreed on by all.
+  std::vector<std::byte> mine;
+  Particles<D>::for_each_field(
+      [&](const char*, auto field) { mine.push_back(std::byte(!(p.*field).empty())); });
+  mine.push_back(std::byte(!p.flaw_begin.empty()));
+  present_.assign(mine.size(), 0);
+  for (const auto& theirs : comm_.allgather(mine))
+    for (std::size_t f = 0; f < theirs.size(); ++f) present_[f] |= theirs[f] != std::byte{0};
+}
+
+template <int D>
+void MpiHalo<D>::pack(const Particles<D>& p, std::size_t i, std::vector<std::byte>& out) const {
+  std::size_t f = 0;
+  Particles<D>::for_each_field([&](const char*, auto field) {
+    if (present_[f++]) append_bytes(out, (p.*field)[i]);
+  });
+  if (present_[f]) {
+    const std::uint32_t count = p.flaw_begin[i + 1] - p.flaw_begin[i];
+    append_bytes(out, count);
+    for (std::uint32_t k = p.flaw_begin[i]; k < p.flaw_begin[i + 1]; ++k) append_bytes(out, p.flaw_strain[k]);
+  }
+}
+
+template <int D>
+void MpiHalo<D>::unpack(const std::byte*& in, Particles<D>& p) const {
+  const std::size_t n = p.size();
+  std::size_t f = 0;
+  Particles<D>::for_each_field([&](const char* name, auto field) {
+    auto& v = p.*field;
+    if (!present_[f++]) return;
+    if (v.size() != n)
+      throw std::logic_error(
+          fmt::format("MpiHalo: field {} holds {} values for {} particles", name, v.size(), n));
+    v.push_back(read_bytes<typename std::decay_t<decltype(v)>::value_type>(in));
+  });
+  if (present_[f]) {
+    if (p.flaw_begin.size() != n + 1) {
+      if (n != 0 || !p.flaw_begin.empty())
+        throw std::logic_error(
+            fmt::format("MpiHalo: {} flaw offsets for {} particles", p.flaw_begin.size(), n));
+      p.flaw_begin.push_back(0);
+    }
+    const auto count = read_bytes<std::uint32_t>(in);
+    for (std::uint32_t k = 0; k < count; ++k) p.flaw_strain.push_back(read_bytes<double>(in));
+    p.flaw_begin.push_back(static_cast<std::uint32_t>(p.flaw_strain.size()));
+  }
+}
+
+template <int D>
+void MpiHalo<D>::distribute(Particles<D>& p, double support, const PeriodicBox<D>& box) {
   const std::size_t n = p.size();
   for (std::size_t i = 0; i < n; ++i)
     if (p.id[i] != static_cast<std::int64_t>(i))
       throw std::logic_error("MpiHalo::distribute: particle ids must be their index in the scene's set");
-  all_ = p;
+  box_ = box;
   // Zoltan cuts the set; each process hands it an equal slice of the points (all hold all of them)
-  // and everyone learns every particle's owner.
+  // and everyone learns every particle's owner. The work is not known before the first search:
+  // every particle weighs the same.
   const int ranks = comm_.size(), me = comm_.rank();
   const std::size_t lo = n * me / ranks, hi = n * (me + 1) / ranks;
-  std::vector<std::array<double, 3>> points;
-  std::vector<std::int64_t> ids;
-  for (std::size_t i = lo; i < hi; ++i) {
-    std::array<double, 3> x{};
-    for (int a = 0; a < D; ++a) x[a] = p.x[i][a];
-    points.push_back(x);
-    ids.push_back(p.id[i]);
-  }
-  const std::vector<int> slice_owner =
-      partition_rcb(comm_, points, ids, std::vector<double>(points.size(), 1.0));
+  const std::vector<int> slice_owner = owners(comm_, p, lo, hi, std::vector<double>(hi - lo, 1.0));
   std::vector<std::byte> mine(slice_owner.size() * sizeof(int));
   if (!slice_owner.empty()) std::memcpy(mine.data(), slice_owner.data(), mine.size());
   std::vector<int> owner;
@@ -93,37 +187,19 @@ void MpiHalo<D>::distribute(Particles<D>& p, double support) {
     if (count) std::memcpy(owner.data() + at, b.data(), b.size());
   }
   if (owner.size() != n) throw std::logic_error("MpiHalo::distribute: the partition lost particles");
-  // Keep mine, in id order.
-  std::vector<std::size_t> keep;
+  std::vector<std::size_t> mine_rows;
   for (std::size_t i = 0; i < n; ++i)
-    if (owner[i] == me) keep.push_back(i);
-  Particles<D>::for_each_field([&](const char*, auto field) {
-    auto& v = p.*field;
-    if (v.empty()) return;
-    std::decay_t<decltype(v)> kept;
-    kept.reserve(keep.size());
-    for (std::size_t i : keep) kept.push_back(v[i]);
-    v = std::move(kept);
-  });
-  if (!p.flaw_begin.empty()) {
-    std::vector<std::uint32_t> begin{0};
-    std::vector<double> strain;
-    for (std::size_t i : keep) {
-      strain.insert(strain.end(), all_.flaw_strain.begin() + all_.flaw_begin[i],
-                    all_.flaw_strain.begin() + all_.flaw_begin[i + 1]);
-      begin.push_back(static_cast<std::uint32_t>(strain.size()));
-    }
-    p.flaw_begin = std::move(begin);
-    p.flaw_strain = std::move(strain);
-  }
+    if (owner[i] == me) mine_rows.push_back(i);
+  keep_rows(p, mine_rows);  // in id order
   p.ghosts = 0;
   select_ghosts(p, support);
+  ghosts_after_cut_ = comm_.sum(static_cast<std::int64_t>(p.ghosts));
 }
 
 template <int D>
 void MpiHalo<D>::drop_ghosts(Particles<D>& p) const {
-  // The owned count is fixed (nothing migrates): after a rollback or a load the arrays may have
-  // lengths of different layouts, their first `owned` entries are always the owned particles'.
+  // After a rollback or a load the arrays may have lengths of different layouts; their first
+  // `owned` entries are always the owned particles' (the owned set changes only in a cut).
   const std::size_t owned = first_ghost_;
   Particles<D>::for_each_field([&](const char*, auto field) {
     if (!(p.*field).empty()) (p.*field).resize(owned);
@@ -139,6 +215,7 @@ template <int D>
 void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
   const int ranks = comm_.size(), me = comm_.rank();
   const std::size_t owned = p.owned();
+  agree_on_fields(p);
   skin_ = skin_fraction_ * support;
   const double reach2 = (support + skin_) * (support + skin_);
   // Every process's box (empty when it owns nothing).
@@ -148,8 +225,7 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
   append_bytes(box, lo);
   append_bytes(box, hi);
   const auto boxes = comm_.allgather(box);
-  // Send every process my particles within reach of its box, with their state (the fields the
-  // scene has: those of the full set, the same on every process even when one holds no particle).
+  // Send every process my particles within reach of its box, with all their values.
   send_.assign(ranks, {});
   std::vector<std::vector<std::byte>> out(ranks);
   for (int r = 0; r < ranks; ++r) {
@@ -157,61 +233,85 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
     const std::byte* in = boxes[r].data();
     const Vec<D> rlo = read_bytes<Vec<D>>(in), rhi = read_bytes<Vec<D>>(in);
     for (std::size_t i = 0; i < owned; ++i)
-      if (distance2<D>(p.x[i], rlo, rhi) < reach2) {
+      if (distance2_to_box(p.x[i], rlo, rhi) < reach2) {
         send_[r].push_back(static_cast<std::uint32_t>(i));
-        append_bytes(out[r], p.id[i]);
-        for_each_state_field<D>([&](const char*, auto field) {
-          if (!(all_.*field).empty()) append_bytes(out[r], (p.*field)[i]);
-        });
+        pack(p, i, out[r]);
       }
   }
   const auto in = comm_.exchange(out);
-  // Append the ghosts process by process: fixed data from the scene's set, state from the owner.
-  std::size_t record = sizeof(std::int64_t);
-  for_each_state_field<D>([&](const char*, auto field) {
-    if (!(all_.*field).empty()) record += sizeof(typename std::decay_t<decltype(p.*field)>::value_type);
-  });
+  // The ghosts follow the owned particles, process by process, in the order they were sent.
   received_.assign(ranks, 0);
   for (int r = 0; r < ranks; ++r) {
-    if (in[r].size() % record != 0)
-      throw std::runtime_error(fmt::format(
-          "ghost message from process {} is {} bytes, not whole records of {}", r, in[r].size(), record));
-    received_[r] = in[r].size() / record;
     const std::byte* at = in[r].data();
-    for (std::size_t g = 0; g < received_[r]; ++g) {
-      const auto id = read_bytes<std::int64_t>(at);
-      if (id < 0 || static_cast<std::size_t>(id) >= all_.size())
-        throw std::runtime_error(
-            fmt::format("ghost id {} from process {} is not a particle of the scene", id, r));
-      const auto k = static_cast<std::size_t>(id);
-      Particles<D>::for_each_field([&](const char*, auto field) {
-        auto& v = p.*field;
-        const auto& from = all_.*field;
-        if (v.empty() && from.empty()) return;  // not in this scene (or derived, none held yet)
-        using T = typename std::decay_t<decltype(v)>::value_type;
-        T value;
-        if (from.empty())  // derived each step (e.g. the gradient correction): refreshed before use
-          std::memset(static_cast<void*>(&value), 0, sizeof(T));
-        else
-          value = from[k];
-        v.push_back(value);
-      });
-      for_each_state_field<D>([&](const char*, auto field) {
-        auto& v = p.*field;
-        if (!(all_.*field).empty()) v.back() = read_bytes<typename std::decay_t<decltype(v)>::value_type>(at);
-      });
-      if (!p.flaw_begin.empty()) {
-        p.flaw_strain.insert(p.flaw_strain.end(), all_.flaw_strain.begin() + all_.flaw_begin[k],
-                             all_.flaw_strain.begin() + all_.flaw_begin[k + 1]);
-        p.flaw_begin.push_back(static_cast<std::uint32_t>(p.flaw_strain.size()));
-      }
+    const std::byte* end = at + in[r].size();
+    while (at < end) {
+      unpack(at, p);
+      ++received_[r];
       ++p.ghosts;
     }
+    if (at != end)
+      throw std::runtime_error(fmt::format("ghost message from process {} ends inside a particle", r));
   }
   reference_ = p.x;
   first_ghost_ = owned;
   ++version_;
   ++selections_;
+  judge_ = true;
+}
+
+template <int D>
+void MpiHalo<D>::cut(Particles<D>& p, const std::vector<double>& work) {
+  const int ranks = comm_.size(), me = comm_.rank();
+  const std::size_t owned = p.owned();
+  const std::vector<int> owner = owners(comm_, p, 0, owned, work);
+  std::vector<std::vector<std::byte>> out(ranks);
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < owned; ++i) {
+    if (owner[i] == me) {
+      rows.push_back(i);
+    } else {
+      pack(p, i, out[owner[i]]);
+      ++migrated_;
+    }
+  }
+  const auto in = comm_.exchange(out);
+  for (int r = 0; r < ranks; ++r) {
+    const std::byte* at = in[r].data();
+    const std::byte* end = at + in[r].size();
+    while (at < end) {
+      rows.push_back(p.size());
+      unpack(at, p);
+    }
+    if (at != end)
+      throw std::runtime_error(fmt::format("migration message from process {} ends inside a particle", r));
+  }
+  // The owned particles in id order: the layout depends on the cut alone, not on arrival order.
+  std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  keep_rows(p, rows);
+  ++recuts_;
+}
+
+template <int D>
+bool MpiHalo<D>::rebalance(Particles<D>& p, double support, const NeighborList<D>& pairs) {
+  if (!judge_ || comm_.size() == 1) return false;
+  judge_ = false;  // the same on every process: update() decides collectively
+  const std::size_t owned = p.owned();
+  std::vector<double> work(owned);
+  double mine = 0;
+  for (std::size_t i = 0; i < owned; ++i) mine += work[i] = 1.0 + pairs.neighbors(i);
+  const double busiest = comm_.max(mine), mean = sum(mine) / comm_.size();
+  const std::int64_t ghosts = comm_.sum(static_cast<std::int64_t>(p.ghosts));
+  const bool uneven = busiest > (1 + rule_.imbalance) * mean;
+  const bool spread =
+      static_cast<double>(ghosts) > rule_.ghost_growth * static_cast<double>(ghosts_after_cut_);
+  if (!uneven && !spread) return false;
+  drop_ghosts(p);
+  agree_on_fields(p);
+  cut(p, work);
+  select_ghosts(p, support);
+  judge_ = false;  // just cut
+  ghosts_after_cut_ = comm_.sum(static_cast<std::int64_t>(p.ghosts));
+  return true;
 }
 
 template <int D>
@@ -219,7 +319,7 @@ bool MpiHalo<D>::update(Particles<D>& p, double support) {
   const double limit2 = 0.25 * skin_ * skin_;
   bool moved = reference_.size() != p.size();
   for (std::size_t i = 0; i < p.size() && !moved; ++i)
-    moved = !((p.x[i] - reference_[i]).squaredNorm() <= limit2);
+    moved = !(box_.wrap(p.x[i] - reference_[i]).squaredNorm() <= limit2);
   if (!any(moved)) return false;
   drop_ghosts(p);
   select_ghosts(p, support);

@@ -1,12 +1,11 @@
 #pragma once
-// The halo of a run spread over MPI processes: Zoltan's recursive coordinate bisection gives each
-// process a spatial share of the particles at the start, and each process holds ghost copies of
-// the other processes' particles within the kernel support plus a skin of its own (chosen again
-// when anything has moved half the skin). Particles keep their process for the whole run (no
-// migration yet: a process's region grows as its particles move, the halo with it, and the
-// answer stays right). Every process keeps the full initial particle set the scene made, for the
-// fixed data of the ghosts it takes in (ids, masses, materials, flaws): memory grows with the
-// whole run's size, which bounds this first version to what one node holds.
+// The halo of a run spread over MPI processes. Zoltan's recursive coordinate bisection gives each
+// process a spatial share of the particles, weighted by their work, and each process holds ghost
+// copies of the other processes' particles within the kernel support plus a skin of its own box
+// (chosen again when anything has moved half the skin). Particles migrate when the domains are cut
+// again: the rule (RebalanceRule) looks at the work and the ghosts each time the ghosts were
+// chosen again. A particle travels with every value it has (fixed data, state, derived fields,
+// flaws), so a process holds only its own particles and its ghosts.
 #include <memory>
 
 #include "sim/parallel/communicator.hpp"
@@ -14,17 +13,29 @@
 
 namespace sim::parallel {
 
+/// When the domains are cut again, judged after each new choice of ghosts (docs/parallel.md).
+struct RebalanceRule {
+  /// The busiest process's work (its particles' neighbour counts, plus one each) above the mean by
+  /// more than this fraction: fragments and debris (few neighbours) against the crowded contact.
+  double imbalance = 0.10;
+  /// The ghosts held, over all processes, more than this times the count after the last cut: the
+  /// particles moved into each other's boxes (a spinning or scattering body), so they migrate.
+  double ghost_growth = 1.5;
+};
+
 template <int D>
 class MpiHalo final : public Halo<D> {
  public:
   /// skin_fraction: the ghosts' skin as a fraction of the kernel support.
-  explicit MpiHalo(const Communicator& comm, double skin_fraction = 0.15);
-  void distribute(Particles<D>& p, double support) override;
+  explicit MpiHalo(const Communicator& comm, double skin_fraction = 0.15, RebalanceRule rule = {});
+  void distribute(Particles<D>& p, double support, const PeriodicBox<D>& box) override;
   bool update(Particles<D>& p, double support) override;
+  bool rebalance(Particles<D>& p, double support, const NeighborList<D>& pairs) override;
   void rebuild(Particles<D>& p, double support) override;
   void refresh(std::initializer_list<FieldBytes> fields) override;
   bool any(bool failed_here) const override;
   std::uint64_t version() const override { return version_; }
+  HaloCounts counts() const override;
   std::vector<double> gather_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& values,
                                    std::size_t components) const override;
   bool root() const override { return comm_.rank() == 0; }
@@ -32,23 +43,31 @@ class MpiHalo final : public Halo<D> {
   double min(double local) const override { return comm_.min(local); }
   double max(double local) const override { return comm_.max(local); }
 
-  /// How many times the ghosts were chosen (at the start, then whenever something moved too far).
-  std::int64_t selections() const { return selections_; }
-
  private:
   void drop_ghosts(Particles<D>& p) const;
   void select_ghosts(Particles<D>& p, double support);
+  /// Cut the domains from the owned particles' positions and work, and move the particles.
+  void cut(Particles<D>& p, const std::vector<double>& work);
+  /// Which fields (in Particles::for_each_field order, then the flaws) any process holds.
+  void agree_on_fields(const Particles<D>& p);
+  void pack(const Particles<D>& p, std::size_t i, std::vector<std::byte>& out) const;
+  void unpack(const std::byte*& in, Particles<D>& p) const;
+  double distance2_to_box(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) const;
 
   const Communicator& comm_;
   double skin_fraction_;
-  Particles<D> all_;                              ///< the scene's full set: the ghosts' fixed data
+  RebalanceRule rule_;
+  PeriodicBox<D> box_;
+  std::vector<char> present_;                     ///< per field (then the flaws): held anywhere
   std::vector<std::vector<std::uint32_t>> send_;  ///< per process: my particles it holds as ghosts
   std::vector<std::size_t> received_;             ///< per process: how many of its particles I hold
   std::vector<Vec<D>> reference_;                 ///< positions when the ghosts were chosen
   std::size_t first_ghost_ = 0;                   ///< the owned count when the ghosts were chosen
   double skin_ = 0;
   std::uint64_t version_ = 0;
-  std::int64_t selections_ = 0;
+  bool judge_ = false;                 ///< ghosts chosen again since the rule was last applied
+  std::int64_t ghosts_after_cut_ = 0;  ///< over all processes
+  std::int64_t selections_ = 0, recuts_ = 0, migrated_ = 0;  ///< migrated: sent from this process
 };
 
 extern template class MpiHalo<2>;

@@ -116,11 +116,14 @@ std::vector<int> partition_rcb(const Communicator& comm, const std::vector<std::
   const int status = Zoltan_LB_Partition(zoltan.zz, &changes, &gid_words, &lid_words, &n_import, &import_gids,
                                          &import_lids, &import_procs, &import_parts, &n_export, &export_gids,
                                          &export_lids, &export_procs, &export_parts);
+  // Zoltan 3.83 answers a cut that changes nothing with ZOLTAN_MEMERR on a rank holding no point
+  // (an empty list it cannot allocate): that rank has nothing to assign (tests/parallel/).
+  const bool empty_and_unchanged = status == ZOLTAN_MEMERR && points.empty();
   if (status == ZOLTAN_OK || status == ZOLTAN_WARN)
     for (int k = 0; k < n_export; ++k) owner[export_lids[k * lid_words]] = export_procs[k];
   Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
   Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
-  if (status != ZOLTAN_OK && status != ZOLTAN_WARN)
+  if (status != ZOLTAN_OK && status != ZOLTAN_WARN && !empty_and_unchanged)
     throw std::runtime_error("Zoltan_LB_Partition failed (code " + std::to_string(status) + ")");
   return owner;
 }

@@ -4,6 +4,9 @@
 #                   every frame h5diff-equal to the run alone
 #   sphere RANKS... the same for a small 3D sphere
 #   tiny RANKS...   the disc at 4 particles: more processes than particles (some hold none)
+#   periodic RANKS... a slab periodic in x whose ends collide through the face (ghosts through it)
+#   spin RANKS...   a spinning disc: the domains are cut again and particles migrate (the summary
+#                   counts the cuts and the migrants), every frame as the run alone's
 #   resume          a run on 2 processes stopped by SIGTERM, resumed on 3, and one on 3 stopped and
 #                   resumed alone: final frames equal to the uninterrupted run
 #   health          a scene that fails a health check (cases/stability/unstable_cfl.toml) on 2
@@ -30,6 +33,8 @@ same_frames() {
   [[ $n -gt 0 ]] || fail "no frames in $a"
   echo "  $n frames identical"
 }
+# A whole-number value of the summary JSON (no jq on a fresh machine).
+json_count() { grep -oE "\"$1\": [0-9]+" "$2" | grep -oE '[0-9]+$'; }
 last_frame() { ls "$1"/*.frames/*.h5 | tail -1; }
 same_last_frame() {
   local a b
@@ -43,18 +48,26 @@ DISC=("$SRC/cases/paper/disc.toml" --set target_count=600 --set time.end=1e-4 --
 SPHERE=("$SRC/tests/parallel/sphere_small.toml" -q)
 
 case "$MODE" in
-  same | sphere | tiny)
+  same | sphere | tiny | periodic | spin)
     case $MODE in
       same) ARGS=("${DISC[@]}") ;;
       sphere) ARGS=("${SPHERE[@]}") ;;
       tiny) ARGS=("$SRC/cases/paper/disc.toml" --set target_count=4 --set time.end=2e-5 --set output.every=5e-6 -q) ;;
+      periodic) ARGS=("$SRC/tests/parallel/periodic_slab.toml" -q) ;;
+      spin) ARGS=("$SRC/tests/parallel/spinning_disc.toml" -q) ;;
     esac
     "$SPHFRAC" run "${ARGS[@]}" -o "$WORK/alone" --checkpoint-every -1 > "$WORK/alone.log"
     for n in "$@"; do
-      "${MPI[@]}" -np "$n" "$SPHFRAC" run "${ARGS[@]}" -o "$WORK/np$n" --checkpoint-every -1 > "$WORK/np$n.log" \
+      "${MPI[@]}" -np "$n" "$SPHFRAC" run "${ARGS[@]}" -o "$WORK/np$n" --checkpoint-every -1 \
+        --summary-json "$WORK/np$n.json" > "$WORK/np$n.log" \
         || { cat "$WORK/np$n.log"; fail "the run on $n processes failed"; }
-      echo "$n processes:"
+      echo "$n processes: $(grep -oE '"(ghost_fraction|ghost_selections|recuts|migrated)": [0-9.e+-]+' "$WORK/np$n.json" | tr '\n' ' ')"
       same_frames "$WORK/alone" "$WORK/np$n"
+      if [[ $MODE == spin && $n -gt 1 ]]; then
+        recuts=$(json_count recuts "$WORK/np$n.json") migrated=$(json_count migrated "$WORK/np$n.json")
+        [[ $recuts -ge 1 && $migrated -gt 0 ]] \
+          || fail "the spinning disc on $n processes was cut again $recuts times, $migrated particles migrated"
+      fi
     done
     ;;
   resume)

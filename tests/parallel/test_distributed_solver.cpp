@@ -52,25 +52,29 @@ std::vector<std::byte> by_id(const std::vector<std::byte>& records, std::size_t 
   return out;
 }
 
-TEST(DistributedSolver, PaperDiscOnSeveralProcessesIsBitIdenticalToOne) {
+/// Steps the paper disc alone and spread over the processes (with this rebalance rule) and expects
+/// the same bits; `counts` gets the halo's counts.
+void expect_spread_run_is_the_run_alone(const sim::parallel::RebalanceRule& rule, sim::HaloCounts& counts) {
   const Communicator comm;
   const sim::Scene scene = disc_scene();
   // Through first contact, damage growth and a few ghost reselections.
   const int steps = 400;
   auto alone = sim::build_solver<2>(scene);
-  auto halo = std::make_unique<sim::parallel::MpiHalo<2>>(comm);
+  auto halo = std::make_unique<sim::parallel::MpiHalo<2>>(comm, 0.15, rule);
   const auto* halo_view = halo.get();
   auto spread = sim::build_solver<2>(scene, std::move(halo));
   for (int s = 0; s < steps; ++s) {
     const auto a = alone->step();
     const auto b = spread->step();
-    ASSERT_EQ(a.dt, b.dt) << "step " << s;  // the global minimum: the same bits
-    ASSERT_EQ(a.limiter, b.limiter);
+    EXPECT_EQ(a.dt, b.dt) << "step " << s;  // the global minimum: the same bits
+    EXPECT_EQ(a.limiter, b.limiter);
+    if (a.dt != b.dt) break;
   }
   if (comm.size() > 1) {
     EXPECT_GT(spread->particles().ghosts, 0u);
     EXPECT_LT(spread->particles().owned(), alone->particles().size());
-    EXPECT_GE(halo_view->selections(), 2) << "the test should cover ghosts chosen again during the run";
+    EXPECT_GE(halo_view->counts().selections, 2)
+        << "the test should cover ghosts chosen again during the run";
   }
   const auto gathered = comm.gather_to_root(owned_state(spread->particles()));
   if (comm.rank() == 0) {
@@ -85,6 +89,23 @@ TEST(DistributedSolver, PaperDiscOnSeveralProcessesIsBitIdenticalToOne) {
   // The run's totals agree to round-off (sums of the processes' sums).
   const double e_alone = alone->energies().total(), e_spread = spread->energies().total();
   EXPECT_NEAR(e_spread, e_alone, 1e-12 * std::abs(e_alone));
+  counts = halo_view->counts();
+}
+
+TEST(DistributedSolver, PaperDiscOnSeveralProcessesIsBitIdenticalToOne) {
+  sim::HaloCounts counts;
+  expect_spread_run_is_the_run_alone({}, counts);
+}
+
+TEST(DistributedSolver, ParticlesMigratingAtEveryCutChangeNoBit) {
+  // The domains cut again at every new choice of ghosts (a rule no run would use), so that many
+  // particles change process during the run.
+  sim::HaloCounts counts;
+  expect_spread_run_is_the_run_alone({.imbalance = -1, .ghost_growth = 0}, counts);
+  if (Communicator().size() > 1) {
+    EXPECT_GE(counts.recuts, 3);
+    EXPECT_GT(counts.migrated, 10);
+  }
 }
 
 }  // namespace

@@ -150,6 +150,17 @@ TEST(PartitionRcb, AsManyPointsAsRanksGivesEachRankOne) {
   EXPECT_EQ(count, std::vector<int>(comm.size(), 1));
 }
 
+TEST(PartitionRcb, FewerPointsThanRanksCutAgainWhereTheyAreChangesNothing) {
+  // A rebalance of a run with ranks that own nothing: the points already sit with the ranks the
+  // cut gives them, so nothing changes (Zoltan reports no change with an error on the empty ranks).
+  Communicator comm;
+  if (comm.size() < 3) GTEST_SKIP() << "needs ranks left without a point";
+  const Cloud cloud = random_cloud(comm.size() - 2, [](const Point&) { return 4.0; });
+  const auto first = partition_global(comm, cloud, [&](std::size_t) { return 0; });
+  const auto again = partition_global(comm, cloud, [&](std::size_t i) { return first[i]; });
+  EXPECT_EQ(again, first);
+}
+
 TEST(PartitionRcb, RepeatedCallsGiveTheSameAnswer) {
   Communicator comm;
   const Cloud cloud = random_cloud(3000, unit);
