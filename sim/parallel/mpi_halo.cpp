@@ -52,8 +52,8 @@ void keep_rows(Particles<D>& p, const std::vector<std::size_t>& rows) {
 
 /// Every process's owner for this process's points (Zoltan's cut), and the rows each keeps.
 template <int D>
-std::vector<int> owners(const Communicator& comm, const Particles<D>& p, std::size_t begin, std::size_t end,
-                        const std::vector<double>& work) {
+std::vector<int> owners(RcbCuts& cuts, const Particles<D>& p, std::size_t begin, std::size_t end,
+                        const std::vector<double>& work, Numbering numbering) {
   std::vector<std::array<double, 3>> points;
   std::vector<std::int64_t> ids;
   for (std::size_t i = begin; i < end; ++i) {
@@ -62,14 +62,17 @@ std::vector<int> owners(const Communicator& comm, const Particles<D>& p, std::si
     points.push_back(x);
     ids.push_back(p.id[i]);
   }
-  return partition_rcb(comm, points, ids, work);
+  return cuts(points, ids, work, numbering);
 }
 
 }  // namespace
 
 template <int D>
 MpiHalo<D>::MpiHalo(const Communicator& comm, double skin_fraction, RebalanceRule rule)
-    : comm_(comm), skin_fraction_(skin_fraction), rule_(rule) {}
+    : comm_(comm), skin_fraction_(skin_fraction), rule_(rule), cuts_(std::make_unique<RcbCuts>(comm)) {}
+
+template <int D>
+MpiHalo<D>::~MpiHalo() = default;
 
 template <int D>
 double MpiHalo<D>::sum(double local) const {
@@ -176,7 +179,8 @@ void MpiHalo<D>::distribute(Particles<D>& p, double support, const PeriodicBox<D
   // every particle weighs the same.
   const int ranks = comm_.size(), me = comm_.rank();
   const std::size_t lo = n * me / ranks, hi = n * (me + 1) / ranks;
-  const std::vector<int> slice_owner = owners(comm_, p, lo, hi, std::vector<double>(hi - lo, 1.0));
+  const std::vector<int> slice_owner =
+      owners(*cuts_, p, lo, hi, std::vector<double>(hi - lo, 1.0), Numbering::by_geometry);
   std::vector<std::byte> mine(slice_owner.size() * sizeof(int));
   if (!slice_owner.empty()) std::memcpy(mine.data(), slice_owner.data(), mine.size());
   std::vector<int> owner;
@@ -263,7 +267,7 @@ template <int D>
 void MpiHalo<D>::cut(Particles<D>& p, const std::vector<double>& work) {
   const int ranks = comm_.size(), me = comm_.rank();
   const std::size_t owned = p.owned();
-  const std::vector<int> owner = owners(comm_, p, 0, owned, work);
+  const std::vector<int> owner = owners(*cuts_, p, 0, owned, work, Numbering::keep_points);
   std::vector<std::vector<std::byte>> out(ranks);
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < owned; ++i) {

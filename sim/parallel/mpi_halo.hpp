@@ -10,6 +10,7 @@
 
 #include "sim/parallel/communicator.hpp"
 #include "sim/parallel/halo.hpp"
+#include "sim/parallel/partition.hpp"
 
 namespace sim::parallel {
 
@@ -28,6 +29,7 @@ class MpiHalo final : public Halo<D> {
  public:
   /// skin_fraction: the ghosts' skin as a fraction of the kernel support.
   explicit MpiHalo(const Communicator& comm, double skin_fraction = 0.15, RebalanceRule rule = {});
+  ~MpiHalo() override;
   void distribute(Particles<D>& p, double support, const PeriodicBox<D>& box) override;
   bool update(Particles<D>& p, double support) override;
   bool rebalance(Particles<D>& p, double support, const NeighborList<D>& pairs) override;
@@ -57,6 +59,7 @@ class MpiHalo final : public Halo<D> {
   const Communicator& comm_;
   double skin_fraction_;
   RebalanceRule rule_;
+  std::unique_ptr<RcbCuts> cuts_;  ///< the run's cuts (their directions fixed by the first)
   PeriodicBox<D> box_;
   std::vector<char> present_;                     ///< per field (then the flaws): held anywhere
   std::vector<std::vector<std::uint32_t>> send_;  ///< per process: my particles it holds as ghosts

@@ -50,8 +50,10 @@ void coordinates(void* data, int, int lid_words, int count, ZOLTAN_ID_PTR, ZOLTA
   *ierr = ZOLTAN_OK;
 }
 
+}  // namespace
+
 // Owns the Zoltan structure so that an exception cannot leak it (or its duplicated communicator).
-struct Zoltan {
+struct RcbCuts::Zoltan {
   Zoltan_Struct* zz;
   Zoltan() : zz(Zoltan_Create(MPI_COMM_WORLD)) {
     if (zz == nullptr) throw std::runtime_error("Zoltan_Create failed");
@@ -63,11 +65,13 @@ struct Zoltan {
   }
 };
 
-}  // namespace
+RcbCuts::RcbCuts(const Communicator& comm) : comm_(comm) {}
+RcbCuts::~RcbCuts() = default;
 
-std::vector<int> partition_rcb(const Communicator& comm, const std::vector<std::array<double, 3>>& points,
-                               const std::vector<std::int64_t>& global_ids,
-                               const std::vector<double>& weights) {
+std::vector<int> RcbCuts::operator()(const std::vector<std::array<double, 3>>& points,
+                                     const std::vector<std::int64_t>& global_ids,
+                                     const std::vector<double>& weights, Numbering numbering) {
+  const Communicator& comm = comm_;
   if (global_ids.size() != points.size() || weights.size() != points.size())
     throw std::invalid_argument("partition_rcb: one global id and one weight per point expected");
   if (points.size() > static_cast<std::size_t>(INT_MAX))
@@ -83,26 +87,32 @@ std::vector<int> partition_rcb(const Communicator& comm, const std::vector<std::
   }();
   (void)initialised;
 
-  Zoltan zoltan;
-  zoltan.set("DEBUG_LEVEL", "0");  // Zoltan prints timings and parameters on rank 0 otherwise
-  zoltan.set("LB_METHOD", "RCB");
-  zoltan.set("NUM_GID_ENTRIES", std::to_string(kGidWords));
-  zoltan.set("NUM_LID_ENTRIES", "1");
-  zoltan.set("OBJ_WEIGHT_DIM", "1");
-  zoltan.set("RETURN_LISTS", "PARTS");  // every local point with its new rank, moved or not
-  // Deterministic: no state carried over from an earlier call, no randomised choices.
-  zoltan.set("DETERMINISTIC", "1");
-  zoltan.set("KEEP_CUTS", "0");
-  zoltan.set("RCB_REUSE", "0");
-  // Points on a cut plane all go to one side: the assignment is a function of the coordinates,
-  // not of which rank held the point, and the domains are disjoint boxes.
-  zoltan.set("RCB_RECTILINEAR_BLOCKS", "1");
-  zoltan.set("AVERAGE_CUTS", "1");  // a cut midway between the nearest points on its two sides
+  if (!zoltan_) {
+    zoltan_ = std::make_unique<Zoltan>();
+    Zoltan& zoltan = *zoltan_;
+    zoltan.set("DEBUG_LEVEL", "0");  // Zoltan prints timings and parameters on rank 0 otherwise
+    zoltan.set("LB_METHOD", "RCB");
+    zoltan.set("NUM_GID_ENTRIES", std::to_string(kGidWords));
+    zoltan.set("NUM_LID_ENTRIES", "1");
+    zoltan.set("OBJ_WEIGHT_DIM", "1");
+    zoltan.set("RETURN_LISTS", "PARTS");  // every local point with its new rank, moved or not
+    // Deterministic: no randomised choices; the only state carried from one cut to the next is
+    // the direction of each bisection, fixed by the first (a disc turning through 45 degrees had
+    // its domains flip from one axis to the other, which moved half its particles).
+    zoltan.set("DETERMINISTIC", "1");
+    zoltan.set("KEEP_CUTS", "1");
+    zoltan.set("RCB_LOCK_DIRECTIONS", "1");
+    zoltan.set("RCB_REUSE", "0");
+    // Points on a cut plane all go to one side: the assignment is a function of the coordinates,
+    // not of which rank held the point, and the domains are disjoint boxes.
+    zoltan.set("RCB_RECTILINEAR_BLOCKS", "1");
+    zoltan.set("AVERAGE_CUTS", "1");  // a cut midway between the nearest points on its two sides
+  }
+  Zoltan& zoltan = *zoltan_;
   // Zoltan's default (REMAP 1) renumbers the parts to keep points where they are, so the same
   // boxes came out with other rank numbers for another initial distribution (tests/parallel/).
-  // Off: the rank of each box follows from the geometry alone, at the price of moving more
-  // particles in a rebalance than remapping would.
-  zoltan.set("REMAP", "0");
+  // Off for a first cut: the rank of each box follows from the geometry alone.
+  zoltan.set("REMAP", numbering == Numbering::keep_points ? "1" : "0");
 
   Points data{points, global_ids, weights};
   Zoltan_Set_Num_Obj_Fn(zoltan.zz, count_points, &data);
@@ -126,6 +136,13 @@ std::vector<int> partition_rcb(const Communicator& comm, const std::vector<std::
   if (status != ZOLTAN_OK && status != ZOLTAN_WARN && !empty_and_unchanged)
     throw std::runtime_error("Zoltan_LB_Partition failed (code " + std::to_string(status) + ")");
   return owner;
+}
+
+std::vector<int> partition_rcb(const Communicator& comm, const std::vector<std::array<double, 3>>& points,
+                               const std::vector<std::int64_t>& global_ids,
+                               const std::vector<double>& weights, Numbering numbering) {
+  RcbCuts cuts(comm);
+  return cuts(points, global_ids, weights, numbering);
 }
 
 }  // namespace sim::parallel
