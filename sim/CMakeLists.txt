@@ -7,7 +7,7 @@ target_link_libraries(sphfrac_sim PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog O
                              CGAL::CGAL)  # CGAL only in sim/geometry/{outlines,mesh_shape}.cpp
 target_compile_definitions(sphfrac_sim PUBLIC SPDLOG_FMT_EXTERNAL)
 # MPI's C API (its C++ bindings are deprecated) and Zoltan: included only by
-# sim/parallel/{communicator,partition}.cpp, hence PRIVATE.
+# sim/parallel/{communicator,partition,frame_file}.cpp, hence PRIVATE.
 target_link_libraries(sphfrac_sim PRIVATE MPI::MPI_C trilinos_zoltan)
 target_include_directories(sphfrac_sim SYSTEM PRIVATE ${Zoltan_INCLUDE_DIRS})
 

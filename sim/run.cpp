@@ -20,7 +20,7 @@
 #include "sim/io/run_lock.hpp"
 #include "sim/io/run_writer.hpp"
 #include "sim/parallel/communicator.hpp"
-#include "sim/parallel/gathered_frame.hpp"
+#include "sim/parallel/frame_file.hpp"
 #include "sim/parallel/mpi_halo.hpp"
 #include "sim/scene/scene_toml.hpp"
 #include "sim/terms/plate_contact.hpp"
@@ -213,11 +213,31 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     s.row_seconds += seconds_since(t0);
   };
   double last_frame_time = -1;
+  // Spread over processes, each writes its block of the frame's rows into the file process 0 made.
+  auto write_frame_together = [&](const io::Frame& mine) {
+    const FrameBlock block = frame_block(*processes, mine, static_cast<std::int64_t>(s.particles));
+    const std::string why = io::frame_problem(block.frame);
+    if (processes->any(!why.empty()))  // refused by all, as a run alone refuses it: nothing written
+      throw io::OutputError(h5, why.empty() ? "frame refused on another process" : "frame refused: " + why);
+    const auto fill = [&](const std::filesystem::path& temporary) {
+      parallel::write_frame_block(*opt.processes, parallel::path_of_root(*opt.processes, temporary), block,
+                                  static_cast<std::int64_t>(s.particles));
+    };
+    if (writer) {
+      io::Frame shape{block.frame.time, block.frame.time_since_contact, block.frame.step, {}, {}};
+      for (const auto& f : block.frame.fields) shape.fields.push_back({f.name, f.components, {}});
+      writer->write_frame_shell(shape, s.particles, fill);
+    } else {
+      fill({});
+    }
+  };
   auto write_frame = [&]() {
     const auto t0 = clock::now();
     io::Frame frame = io::make_frame<D>(*solver, scene.output.fields, solver->time() - contact_time());
-    if (processes) frame = gathered(*processes, std::move(frame));
-    if (writer) writer->write_frame(frame);
+    if (processes)
+      write_frame_together(frame);
+    else
+      writer->write_frame(frame);
     ++s.frames;
     last_frame_time = solver->time();
     s.frame_seconds += seconds_since(t0);

@@ -93,7 +93,7 @@ void H5FileWriter::dataset(hid_t obj, const std::string& name, hid_t file_type, 
   Hid ds(make(H5Dcreate2(obj, name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
               "create " + where),
          H5Dclose);
-  if (n > 0) ok(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + where);
+  if (n > 0 && data) ok(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + where);
 }
 
 void H5FileWriter::string_dataset(hid_t obj, const std::string& name, const std::string& value,
@@ -109,10 +109,11 @@ void H5FileWriter::string_dataset(hid_t obj, const std::string& name, const std:
   ok(H5Dwrite(ds, p.type, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.bytes.data()), "write " + where);
 }
 
-void H5FileWriter::commit() {
+void H5FileWriter::commit(const std::function<void(const std::filesystem::path&)>& before_publish) {
   root_.reset();
   // Every object of the file is closed by now, so H5Fclose really closes (and reports its errors).
   ok(H5Fclose(file_.release()), "close " + tmp_.filename().string());
+  if (before_publish) before_publish(tmp_);
   commit_file(tmp_, final_);
   committed_ = true;
 }

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@ class H5FileWriter {
   void attr_strings(hid_t obj, const char* name, const std::vector<std::string>& values) const;
 
   /// `n` values (rank 1) or n x components (rank 2), chunked, Fletcher32; `where` names it in errors.
+  /// With data null the dataset is made and left unwritten (for commit's `before_publish`).
   void dataset(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
                std::size_t n, int components, const std::string& where) const;
   void doubles(hid_t obj, const std::string& name, const std::vector<double>& values,
@@ -44,8 +46,10 @@ class H5FileWriter {
   void string_dataset(hid_t obj, const std::string& name, const std::string& value,
                       const std::string& where) const;
 
-  /// Closes the file, fsyncs it, renames it into place and fsyncs the folder.
-  void commit();
+  /// Closes the file, fsyncs it, renames it into place and fsyncs the folder. `before_publish`, if
+  /// given, runs between the close and the fsync, with the temporary file's path (the processes of
+  /// a run write their particles into it there).
+  void commit(const std::function<void(const std::filesystem::path&)>& before_publish = {});
 
   const std::filesystem::path& path() const { return final_; }
 

@@ -39,7 +39,8 @@ std::uintmax_t room_for_a_file(const fs::path& dir) {
 
 bool bad_name(const std::string& name) { return name.empty() || name == "." || name.find('/') != name.npos; }
 
-// Why a frame must be refused, or "" if it is fine. Checked before anything is written.
+}  // namespace
+
 std::string frame_problem(const Frame& f) {
   if (!std::isfinite(f.time) || !std::isfinite(f.time_since_contact))
     return fmt::format("time {} / time_since_contact {} is not finite", f.time, f.time_since_contact);
@@ -68,6 +69,8 @@ std::string frame_problem(const Frame& f) {
   if (pos->components != 3) return "'position' must have 3 components (z = 0 in 2D)";
   return {};
 }
+
+namespace {
 
 // Reads what the XDMF index needs from a frame file written earlier (a resumed run).
 XdmfFrame xdmf_frame_of(const fs::path& file, const std::string& relative, std::size_t index) {
@@ -254,14 +257,23 @@ RunWriter RunWriter::reopen(const fs::path& h5_path, std::size_t frames, Pending
 
 void RunWriter::write_frame(const Frame& frame) {
   if (!impl_ || !impl_->open) throw OutputError({}, "write_frame on a closed RunWriter");
-  Impl& m = *impl_;
   if (const std::string why = frame_problem(frame); !why.empty())
-    throw OutputError(m.h5_path, "frame refused: " + why);
+    throw OutputError(impl_->h5_path, "frame refused: " + why);
+  write_frame_file(frame, frame.id.size(), {});
+}
+
+void RunWriter::write_frame_shell(const Frame& shape, std::size_t particles, const FrameFill& fill) {
+  if (!impl_ || !impl_->open) throw OutputError({}, "write_frame on a closed RunWriter");
+  if (!shape.id.empty()) throw OutputError(impl_->h5_path, "frame shell refused: it holds particles");
+  write_frame_file(shape, particles, fill);
+}
+
+void RunWriter::write_frame_file(const Frame& frame, std::size_t n, const FrameFill& fill) {
+  Impl& m = *impl_;
   const fs::path file = m.frames_dir / frame_file_name(m.frames);
   const std::string label = m.relative_frame(m.frames);
-  const std::size_t n = frame.id.size();
   std::uintmax_t bytes = n * sizeof(std::int64_t) + m.pending_bytes();
-  for (const FrameField& f : frame.fields) bytes += f.data.size() * sizeof(double);
+  for (const FrameField& f : frame.fields) bytes += n * f.components * sizeof(double);
   m.require_room(bytes, file, "frame " + label);
   {
     H5FileWriter w(file);
@@ -274,12 +286,14 @@ void RunWriter::write_frame(const Frame& frame) {
     w.attr_int64(root, "step", frame.step);
     w.attr_int64(root, "dimension", m.info.dimension);
     w.attr_double(root, "spacing", m.info.spacing);
-    w.dataset(root, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, frame.id.data(), n, 1, label + ":/id");
+    // Without data (a shell), the datasets are made and left for `fill`.
+    const auto data = [&](const auto& v) -> const void* { return fill ? nullptr : v.data(); };
+    w.dataset(root, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, data(frame.id), n, 1, label + ":/id");
     for (const FrameField& f : frame.fields)
-      w.dataset(root, f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.data.data(), n, f.components,
+      w.dataset(root, f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data(f.data), n, f.components,
                 label + ":/" + f.name);
     m.write_rows(w, label);
-    w.commit();
+    w.commit(fill);
   }
   m.clear_rows();
   XdmfFrame xf{m.relative_frame(m.frames), "", fmt::format("frame_{:06d}", m.frames), frame.time, n, {}};

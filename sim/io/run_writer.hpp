@@ -8,6 +8,7 @@
 // OutputError.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct RunEnd {
   double time = 0.0;    ///< physical time reached (s)
   std::int64_t step = 0;
 };
+
+/// Why a frame must be refused (a field of the wrong length, a value not finite, a repeated id,
+/// no position), or "" if it is fine. write_frame checks it before anything is written.
+std::string frame_problem(const Frame& frame);
 
 /// Time-series rows not yet in a frame file: the column names and, per column, the values.
 struct PendingRows {
@@ -57,6 +62,14 @@ class RunWriter {
   /// the XDMF index. The frame is checked first, so a refused frame writes nothing.
   void write_frame(const Frame& frame);
 
+  /// The same file when processes write the particle values together (sim/parallel/frame_block.hpp):
+  /// `shape` has the frame's time, step and fields (names, components) but no particles; this
+  /// writes the attributes, the pending rows and `particles` rows of every particle dataset left
+  /// unwritten, closes the file, lets `fill(temporary path)` write the values, then publishes the
+  /// file and the XDMF index as write_frame does.
+  using FrameFill = std::function<void(const std::filesystem::path& temporary)>;
+  void write_frame_shell(const Frame& shape, std::size_t particles, const FrameFill& fill);
+
   /// Buffers one row for the next frame file; the first row fixes the column names and order,
   /// later rows must match.
   void append_timeseries(const TimeSeriesRow& row);
@@ -76,6 +89,7 @@ class RunWriter {
 
  private:
   RunWriter();
+  void write_frame_file(const Frame& frame, std::size_t particles, const FrameFill& fill);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -46,6 +46,15 @@ class Processes : public Reduction {
   }
   /// Process 0 of the run (the one that writes its files).
   virtual bool root() const = 0;
+  /// This process's block of the ids [0, total): process r of P holds [r total / P, (r+1) total / P).
+  struct IdBlock {
+    std::int64_t begin = 0, end = 0;
+    std::vector<double> values;  ///< `components` per id of the block, in id order
+  };
+  /// The values of the particles whose ids fall in this process's block, from the processes that
+  /// own them (every id in [0, total) owned once over all processes). Collective.
+  virtual IdBlock block_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& values,
+                              std::size_t components, std::int64_t total) const = 0;
 };
 
 /// How often a halo did what (for the run's summary), summed over the processes.

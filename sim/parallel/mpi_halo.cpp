@@ -397,6 +397,55 @@ std::vector<double> MpiHalo<D>::gather_by_id(const std::vector<std::int64_t>& id
   return out;
 }
 
+template <int D>
+typename Halo<D>::IdBlock MpiHalo<D>::block_by_id(const std::vector<std::int64_t>& ids,
+                                                  const std::vector<double>& values, std::size_t components,
+                                                  std::int64_t total) const {
+  if (values.size() != ids.size() * components)
+    throw std::logic_error("block_by_id: values are not components per id");
+  const int ranks = comm_.size();
+  const auto begin_of = [&](int r) { return total * r / ranks; };
+  // The block an id falls in: the largest r with begin_of(r) <= id.
+  const auto block_of = [&](std::int64_t id) {
+    int r = static_cast<int>(id * ranks / std::max<std::int64_t>(total, 1));
+    while (r + 1 < ranks && begin_of(r + 1) <= id) ++r;
+    while (r > 0 && begin_of(r) > id) --r;
+    return r;
+  };
+  std::vector<std::vector<std::byte>> out(ranks);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (ids[i] < 0 || ids[i] >= total)
+      throw std::logic_error(fmt::format("block_by_id: particle id {} outside [0, {})", ids[i], total));
+    auto& o = out[block_of(ids[i])];
+    append_bytes(o, ids[i]);
+    for (std::size_t c = 0; c < components; ++c) append_bytes(o, values[i * components + c]);
+  }
+  const auto in = comm_.exchange(out);
+  typename Halo<D>::IdBlock block;
+  block.begin = begin_of(comm_.rank());
+  block.end = begin_of(comm_.rank() + 1);
+  const auto n = static_cast<std::size_t>(block.end - block.begin);
+  block.values.resize(n * components);
+  std::vector<char> seen(n, 0);
+  std::size_t got = 0;
+  for (const auto& buffer : in) {
+    const std::byte* at = buffer.data();
+    const std::byte* end = at + buffer.size();
+    while (at < end) {
+      const auto id = read_bytes<std::int64_t>(at);
+      const auto k = static_cast<std::size_t>(id - block.begin);
+      if (id < block.begin || id >= block.end || seen[k])
+        throw std::logic_error(fmt::format("block_by_id: particle id {} repeated or not of this block", id));
+      seen[k] = 1;
+      ++got;
+      for (std::size_t c = 0; c < components; ++c) block.values[k * components + c] = read_bytes<double>(at);
+    }
+  }
+  if (got != n)
+    throw std::logic_error(fmt::format("block_by_id: {} of the block's {} particles arrived", got, n));
+  return block;
+}
+
 template class MpiHalo<2>;
 template class MpiHalo<3>;
 
