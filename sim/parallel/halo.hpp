@@ -57,11 +57,11 @@ class Processes : public Reduction {
                               std::size_t components, std::int64_t total) const = 0;
 };
 
-/// How often a halo did what (for the run's summary), summed over the processes.
+/// How often a halo did what (for the run's summary): the same on every process.
 struct HaloCounts {
   std::int64_t selections = 0;  ///< ghosts chosen (at the start, then whenever something moved too far)
   std::int64_t recuts = 0;      ///< domains cut again from the particles' positions and work
-  std::int64_t migrated = 0;    ///< particles that changed process at those cuts
+  std::int64_t migrated = 0;    ///< particles that changed process at those cuts, over all processes
 };
 
 template <int D>

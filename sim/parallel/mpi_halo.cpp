@@ -11,6 +11,26 @@
 #include "sim/parallel/partition.hpp"
 
 namespace sim::parallel {
+
+/// Reads one message value by value; a message that ends inside a value is an error, not a read
+/// past its end.
+struct MessageReader {
+  const std::byte* at;
+  const std::byte* end;
+  explicit MessageReader(const std::vector<std::byte>& message)
+      : at(message.data()), end(at + message.size()) {}
+  bool done() const { return at == end; }
+  template <class T>
+  T read() {
+    if (static_cast<std::size_t>(end - at) < sizeof(T))
+      throw std::runtime_error("a message between processes ends inside a particle");
+    T value;
+    std::memcpy(static_cast<void*>(&value), at, sizeof(T));
+    at += sizeof(T);
+    return value;
+  }
+};
+
 namespace {
 
 template <class T>
@@ -50,7 +70,7 @@ void keep_rows(Particles<D>& p, const std::vector<std::size_t>& rows) {
   }
 }
 
-/// Every process's owner for this process's points (Zoltan's cut), and the rows each keeps.
+/// The owner of each of this process's particles [begin, end) by the run's next cut.
 template <int D>
 std::vector<int> owners(RcbCuts& cuts, const Particles<D>& p, std::size_t begin, std::size_t end,
                         const std::vector<double>& work, Numbering numbering) {
@@ -143,7 +163,7 @@ void MpiHalo<D>::pack(const Particles<D>& p, std::size_t i, std::vector<std::byt
 }
 
 template <int D>
-void MpiHalo<D>::unpack(const std::byte*& in, Particles<D>& p) const {
+void MpiHalo<D>::unpack(MessageReader& in, Particles<D>& p) const {
   const std::size_t n = p.size();
   std::size_t f = 0;
   Particles<D>::for_each_field([&](const char* name, auto field) {
@@ -152,7 +172,7 @@ void MpiHalo<D>::unpack(const std::byte*& in, Particles<D>& p) const {
     if (v.size() != n)
       throw std::logic_error(
           fmt::format("MpiHalo: field {} holds {} values for {} particles", name, v.size(), n));
-    v.push_back(read_bytes<typename std::decay_t<decltype(v)>::value_type>(in));
+    v.push_back(in.read<typename std::decay_t<decltype(v)>::value_type>());
   });
   if (present_[f]) {
     if (p.flaw_begin.size() != n + 1) {
@@ -161,8 +181,8 @@ void MpiHalo<D>::unpack(const std::byte*& in, Particles<D>& p) const {
             fmt::format("MpiHalo: {} flaw offsets for {} particles", p.flaw_begin.size(), n));
       p.flaw_begin.push_back(0);
     }
-    const auto count = read_bytes<std::uint32_t>(in);
-    for (std::uint32_t k = 0; k < count; ++k) p.flaw_strain.push_back(read_bytes<double>(in));
+    const auto count = in.read<std::uint32_t>();
+    for (std::uint32_t k = 0; k < count; ++k) p.flaw_strain.push_back(in.read<double>());
     p.flaw_begin.push_back(static_cast<std::uint32_t>(p.flaw_strain.size()));
   }
 }
@@ -245,17 +265,8 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
   const auto in = comm_.exchange(out);
   // The ghosts follow the owned particles, process by process, in the order they were sent.
   received_.assign(ranks, 0);
-  for (int r = 0; r < ranks; ++r) {
-    const std::byte* at = in[r].data();
-    const std::byte* end = at + in[r].size();
-    while (at < end) {
-      unpack(at, p);
-      ++received_[r];
-      ++p.ghosts;
-    }
-    if (at != end)
-      throw std::runtime_error(fmt::format("ghost message from process {} ends inside a particle", r));
-  }
+  for (int r = 0; r < ranks; ++r)
+    for (MessageReader message(in[r]); !message.done(); ++received_[r], ++p.ghosts) unpack(message, p);
   reference_ = p.x;
   first_ghost_ = owned;
   ++version_;
@@ -267,31 +278,35 @@ template <int D>
 void MpiHalo<D>::cut(Particles<D>& p, const std::vector<double>& work) {
   const int ranks = comm_.size(), me = comm_.rank();
   const std::size_t owned = p.owned();
+  const std::int64_t before = comm_.sum(static_cast<std::int64_t>(owned));
   const std::vector<int> owner = owners(*cuts_, p, 0, owned, work, Numbering::keep_points);
+  // Each migrant goes with its work, for the imbalance the cut leaves.
   std::vector<std::vector<std::byte>> out(ranks);
   std::vector<std::size_t> rows;
+  double work_here = 0;
   for (std::size_t i = 0; i < owned; ++i) {
     if (owner[i] == me) {
       rows.push_back(i);
+      work_here += work[i];
     } else {
       pack(p, i, out[owner[i]]);
+      append_bytes(out[owner[i]], work[i]);
       ++migrated_;
     }
   }
   const auto in = comm_.exchange(out);
-  for (int r = 0; r < ranks; ++r) {
-    const std::byte* at = in[r].data();
-    const std::byte* end = at + in[r].size();
-    while (at < end) {
+  for (int r = 0; r < ranks; ++r)
+    for (MessageReader message(in[r]); !message.done();) {
       rows.push_back(p.size());
-      unpack(at, p);
+      unpack(message, p);
+      work_here += message.read<double>();
     }
-    if (at != end)
-      throw std::runtime_error(fmt::format("migration message from process {} ends inside a particle", r));
-  }
   // The owned particles in id order: the layout depends on the cut alone, not on arrival order.
   std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
   keep_rows(p, rows);
+  if (comm_.sum(static_cast<std::int64_t>(p.size())) != before)
+    throw std::logic_error("MpiHalo: particles lost or duplicated in a migration");
+  imbalance_after_cut_ = comm_.max(work_here) / (sum(work_here) / ranks);
   ++recuts_;
 }
 
@@ -305,7 +320,9 @@ bool MpiHalo<D>::rebalance(Particles<D>& p, double support, const NeighborList<D
   for (std::size_t i = 0; i < owned; ++i) mine += work[i] = 1.0 + pairs.neighbors(i);
   const double busiest = comm_.max(mine), mean = sum(mine) / comm_.size();
   const std::int64_t ghosts = comm_.sum(static_cast<std::int64_t>(p.ghosts));
-  const bool uneven = busiest > (1 + rule_.imbalance) * mean;
+  // Uneven beyond what the last cut could do (a few particles on many processes, or whole
+  // lattice rows on one side of a plane, leave an imbalance no cut removes).
+  const bool uneven = busiest > (1 + rule_.imbalance) * std::max(1.0, imbalance_after_cut_) * mean;
   const bool spread =
       static_cast<double>(ghosts) > rule_.ghost_growth * static_cast<double>(ghosts_after_cut_);
   if (!uneven && !spread) return false;

@@ -14,10 +14,13 @@
 
 namespace sim::parallel {
 
+struct MessageReader;
+
 /// When the domains are cut again, judged after each new choice of ghosts (docs/parallel.md).
 struct RebalanceRule {
   /// The busiest process's work (its particles' neighbour counts, plus one each) above the mean by
-  /// more than this fraction: fragments and debris (few neighbours) against the crowded contact.
+  /// more than this fraction beyond the imbalance the last cut left: fragments and debris (few
+  /// neighbours) against the crowded contact.
   double imbalance = 0.10;
   /// The ghosts held, over all processes, more than this times the count after the last cut: the
   /// particles moved into each other's boxes (a spinning or scattering body), so they migrate.
@@ -56,7 +59,7 @@ class MpiHalo final : public Halo<D> {
   /// Which fields (in Particles::for_each_field order, then the flaws) any process holds.
   void agree_on_fields(const Particles<D>& p);
   void pack(const Particles<D>& p, std::size_t i, std::vector<std::byte>& out) const;
-  void unpack(const std::byte*& in, Particles<D>& p) const;
+  void unpack(MessageReader& in, Particles<D>& p) const;
   double distance2_to_box(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) const;
 
   const Communicator& comm_;
@@ -73,6 +76,7 @@ class MpiHalo final : public Halo<D> {
   std::uint64_t version_ = 0;
   bool judge_ = false;                 ///< ghosts chosen again since the rule was last applied
   std::int64_t ghosts_after_cut_ = 0;  ///< over all processes
+  double imbalance_after_cut_ = 1;     ///< the busiest process's work over the mean, after the last cut
   std::int64_t selections_ = 0, recuts_ = 0, migrated_ = 0;  ///< migrated: sent from this process
 };
 

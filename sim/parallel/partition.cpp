@@ -95,7 +95,10 @@ std::vector<int> RcbCuts::operator()(const std::vector<std::array<double, 3>>& p
     zoltan.set("NUM_GID_ENTRIES", std::to_string(kGidWords));
     zoltan.set("NUM_LID_ENTRIES", "1");
     zoltan.set("OBJ_WEIGHT_DIM", "1");
-    zoltan.set("RETURN_LISTS", "PARTS");  // every local point with its new rank, moved or not
+    // Only the points that move (the others keep this rank). Complete lists (PARTS) made Zoltan
+    // 3.83 fail with ZOLTAN_MEMERR on a rank holding no point when nothing moved (an empty list it
+    // would not allocate, tests/parallel/).
+    zoltan.set("RETURN_LISTS", "EXPORT");
     // Deterministic: no randomised choices; the only state carried from one cut to the next is
     // the direction of each bisection, fixed by the first (a disc turning through 45 degrees had
     // its domains flip from one axis to the other, which moved half its particles).
@@ -126,14 +129,11 @@ std::vector<int> RcbCuts::operator()(const std::vector<std::array<double, 3>>& p
   const int status = Zoltan_LB_Partition(zoltan.zz, &changes, &gid_words, &lid_words, &n_import, &import_gids,
                                          &import_lids, &import_procs, &import_parts, &n_export, &export_gids,
                                          &export_lids, &export_procs, &export_parts);
-  // Zoltan 3.83 answers a cut that changes nothing with ZOLTAN_MEMERR on a rank holding no point
-  // (an empty list it cannot allocate): that rank has nothing to assign (tests/parallel/).
-  const bool empty_and_unchanged = status == ZOLTAN_MEMERR && points.empty();
   if (status == ZOLTAN_OK || status == ZOLTAN_WARN)
     for (int k = 0; k < n_export; ++k) owner[export_lids[k * lid_words]] = export_procs[k];
   Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
   Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
-  if (status != ZOLTAN_OK && status != ZOLTAN_WARN && !empty_and_unchanged)
+  if (status != ZOLTAN_OK && status != ZOLTAN_WARN)
     throw std::runtime_error("Zoltan_LB_Partition failed (code " + std::to_string(status) + ")");
   return owner;
 }
