@@ -214,13 +214,16 @@ int run_command(const RunArgs& a) {
         s.setup_seconds, s.step_seconds, 1e3 * per_step,
         100 * s.health_seconds / std::max(s.step_seconds, 1e-9), s.frame_seconds, 1e3 * per_frame,
         per_frame / std::max(per_step, 1e-12), s.row_seconds, s.checkpoint_seconds);
-    std::cout << fmt::format(
-        "  threads: {} of the steps on {} threads, the rest on one ({}){}\n",
-        fmt::format("{:.0f} %", 100.0 * s.parallel_steps / std::max<double>(1, s.steps_made())),
-        a.threads > 0 ? a.threads : omp_get_max_threads(),
-        a.threads > 0 ? "--threads" : "measured step by step: the faster count",
-        world.size() > 1 ? fmt::format(", in each of {} processes (process 0's figures)", world.size())
-                         : std::string());
+    const int threads = a.threads > 0 ? a.threads : omp_get_max_threads();
+    const std::string where =
+        world.size() > 1 ? fmt::format(", in each of {} processes (process 0's figures)", world.size()) : "";
+    if (threads == 1)
+      std::cout << fmt::format("  threads: one{}\n", where);
+    else
+      std::cout << fmt::format("  threads: {} of the steps on {} threads, the rest on one ({}){}\n",
+                               fmt::format("{:.0f} %", 100.0 * s.parallel_steps / std::max<double>(1, s.steps_made())),
+                               threads, a.threads > 0 ? "--threads" : "measured step by step: the faster count",
+                               where);
     if (s.processes > 1)
       std::cout << fmt::format(
           "  processes: {} (Zoltan RCB shares); ghosts at the end {:.0f} % of the particles, summed over "

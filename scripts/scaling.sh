@@ -3,8 +3,10 @@
 # particles and the 3D sandstone sphere at about 100,000, each over a short window (a few tens of
 # steps: the cost of a step, not of a whole run), as 1 process x 1 thread, 1 x 2 threads and
 # 2 processes x 1 thread. Each configuration REPEATS times (default 3), alternating, medians quoted;
-# the share of a step spent choosing and refreshing ghosts comes from the run's own clocks.
-# Usage: bash scripts/scaling.sh [OUT.md]   (about 5 minutes on 2 quiet cores)
+# the share of a step spent choosing and refreshing ghosts comes from the run's own clocks. Then the
+# cost of migration and rebalancing: a spinning disc (tests/parallel/spinning_disc.toml) at 20,000
+# particles over 0.1 ms (about 22 degrees, 2,600 steps), whose domains are cut again as it turns.
+# Usage: bash scripts/scaling.sh [OUT.md]   (about 8 minutes on 2 quiet cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-docs/scaling.md}
@@ -22,6 +24,8 @@ CASES=(
   "sphere 3D, 100,000 particles|bench/peers/sphere.toml --set spacing=0.001736 --set bodies.0.center=[0.0,0.0505,0.0] --set time.end=6e-6"
 )
 CONFIGS=("1 1" "1 2" "2 1")  # processes threads
+SPIN="tests/parallel/spinning_disc.toml --set target_count=20000 --set time.end=1e-4"
+SPIN_CONFIGS=("1 1" "2 1")
 
 run_one() {  # scene-args processes threads json [output-dir]
   local args=$1 procs=$2 threads=$3 json=$4 out=${5:-$WORK/run}
@@ -58,6 +62,14 @@ for c in "${CASES[@]}"; do
   done
 done
 
+for r in $(seq "$REPEATS"); do
+  for cfg in "${SPIN_CONFIGS[@]}"; do
+    read -r procs threads <<< "$cfg"
+    echo "spinning disc: $procs process(es) x $threads thread(s), repeat $r" >&2
+    run_one "$SPIN" "$procs" "$threads" "$WORK/spin-$procs-$threads-$r.json"
+  done
+done
+
 # The machine's own ceiling: two independent one-thread runs at once against one alone (2.0 when
 # the two cores are two full cores; less when they share one, or the host is busy).
 CEIL_ARGS=${CASES[0]#*|}
@@ -76,15 +88,16 @@ done
   printf 'The ceiling this machine allowed during the measurement: two independent one-thread runs of the\n'
   printf 'disc at once took %.3g ms a step each, one alone %.3g ms: a throughput of **%.2f** cores (2.00 on\n' \
     "$(echo "1000 * $pair" | bc -l)" "$(echo "1000 * $alone" | bc -l)" "$(echo "2 * $alone / $pair" | bc -l)"
-  printf 'two full, idle cores). No speed-up below can exceed it.' 
-  if (($(echo "2 * $alone / $pair > 2.05" | bc -l))); then
-    printf ' Above 2 it is not a ceiling: the host load changed between the runs, and the speed-ups below\n'
-    printf 'carry the same uncertainty (these virtual cores are shared with other machines).'
-  fi
-  printf '\n\n'
+  printf 'two full, idle cores), measured after the table'"'"'s runs. These virtual cores are shared with other\n'
+  printf 'machines: where a speed-up below exceeds it (or it exceeds 2), the host'"'"'s load changed between the\n'
+  printf 'runs, and every figure here carries that uncertainty.\n\n'
 
-  echo "| case | processes x threads | particles | steps | ms a step (median) | speed-up over 1 x 1 | ghost exchange share of the step | ghosts at the end (per particle, all processes) |"
-  echo "|---|---|---:|---:|---:|---:|---:|---:|"
+
+  share_of() {  # part json
+    jq --arg p "$1" '([.time_by_part[] | select(.part == $p) | .seconds] | add // 0) / .step_seconds' "$2"
+  }
+  echo "| case | processes x threads | particles | steps | ms a step (median) | speed-up over 1 x 1 | ghost exchange share of the step | rebalance share | ghosts at the end (per particle, all processes) |"
+  echo "|---|---|---:|---:|---:|---:|---:|---:|---:|"
   for c in "${CASES[@]}"; do
     name=${c%%|*}
     key=$(echo "$name" | tr -cd 'a-z0-9')
@@ -93,15 +106,35 @@ done
       read -r procs threads <<< "$cfg"
       files=("$WORK/$key-$procs-$threads-"*.json)
       ms=$(for f in "${files[@]}"; do jq '1000 * .step_seconds / .steps_this_run' "$f"; done | median)
-      share=$(for f in "${files[@]}"; do
-        jq '([.time_by_part[] | select(.part == "ghost exchange") | .seconds] | add // 0) / .step_seconds' "$f"
-      done | median)
+      share=$(for f in "${files[@]}"; do share_of "ghost exchange" "$f"; done | median)
+      cut=$(for f in "${files[@]}"; do share_of rebalance "$f"; done | median)
       [[ -n $base ]] || base=$ms
       f=${files[0]}
-      printf '| %s | %s x %s | %s | %s | %.3g | %.2f | %.0f %% | %.2f |\n' "$name" "$procs" "$threads" \
+      printf '| %s | %s x %s | %s | %s | %.3g | %.2f | %.1f %% | %.1f %% | %.2f |\n' "$name" "$procs" "$threads" \
         "$(jq .particles "$f")" "$(jq .steps_this_run "$f")" "$ms" "$(echo "$base / $ms" | bc -l)" \
-        "$(echo "100 * $share" | bc -l)" "$(jq .ghost_fraction "$f")"
+        "$(echo "100 * $share" | bc -l)" "$(echo "100 * $cut" | bc -l)" "$(jq .ghost_fraction "$f")"
     done
+  done
+  echo
+  echo "**Migration and rebalancing**: the spinning disc, $(jq .particles "$WORK/spin-1-1-1.json") particles, 0.1 ms"
+  echo "($(jq .steps_this_run "$WORK/spin-1-1-1.json") steps, about 22 degrees of turn), medians of $REPEATS runs. The domains are cut"
+  echo "again when the work grows uneven or the ghosts grow 1.5x (sim/parallel/mpi_halo.hpp, RebalanceRule); the"
+  echo "rebalance share is judging the rule, Zoltan's cut and the migration; the search it forces is in the search."
+  echo
+  echo "| processes x threads | ms a step (median) | speed-up over 1 x 1 | ghost exchange share | rebalance share | ghosts chosen | cuts | particles migrated | ghosts at the end (per particle) |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+  base=""
+  for cfg in "${SPIN_CONFIGS[@]}"; do
+    read -r procs threads <<< "$cfg"
+    files=("$WORK/spin-$procs-$threads-"*.json)
+    ms=$(for f in "${files[@]}"; do jq '1000 * .step_seconds / .steps_this_run' "$f"; done | median)
+    share=$(for f in "${files[@]}"; do share_of "ghost exchange" "$f"; done | median)
+    cut=$(for f in "${files[@]}"; do share_of rebalance "$f"; done | median)
+    [[ -n $base ]] || base=$ms
+    f=${files[0]}
+    printf '| %s x %s | %.3g | %.2f | %.1f %% | %.1f %% | %s | %s | %s | %.3f |\n' "$procs" "$threads" "$ms" \
+      "$(echo "$base / $ms" | bc -l)" "$(echo "100 * $share" | bc -l)" "$(echo "100 * $cut" | bc -l)" \
+      "$(jq .ghost_selections "$f")" "$(jq .recuts "$f")" "$(jq .migrated "$f")" "$(jq .ghost_fraction "$f")"
   done
   echo
   cat docs/scaling-notes.md

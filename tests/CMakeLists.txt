@@ -87,7 +87,7 @@ endforeach()
 set(MPI_CLI_TEST bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel/mpi_cli_test.sh $<TARGET_FILE:sphfrac>
     ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR})
 add_test(NAME mpi_cli_disc_2 COMMAND ${MPI_CLI_TEST} same 2)
-add_test(NAME mpi_cli_disc_3_4 COMMAND ${MPI_CLI_TEST} same 3 4)
+add_test(NAME mpi_cli_disc_1_3_4 COMMAND ${MPI_CLI_TEST} same 1 3 4 2x2)
 add_test(NAME mpi_cli_sphere COMMAND ${MPI_CLI_TEST} sphere 1 2 3 4)
 add_test(NAME mpi_cli_more_processes_than_particles COMMAND ${MPI_CLI_TEST} tiny 6)
 add_test(NAME mpi_cli_periodic_2 COMMAND ${MPI_CLI_TEST} periodic 2)
@@ -97,13 +97,13 @@ add_test(NAME mpi_cli_resume COMMAND ${MPI_CLI_TEST} resume)
 add_test(NAME mpi_cli_killed_process COMMAND ${MPI_CLI_TEST} kill)
 add_test(NAME mpi_cli_health_stop COMMAND ${MPI_CLI_TEST} health)
 set_tests_properties(mpi_cli_disc_2 mpi_cli_periodic_2 PROPERTIES LABELS "unit;mpi" TIMEOUT 600)
-set_tests_properties(mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_more_processes_than_particles mpi_cli_resume
+set_tests_properties(mpi_cli_disc_1_3_4 mpi_cli_sphere mpi_cli_more_processes_than_particles mpi_cli_resume
                      mpi_cli_killed_process mpi_cli_health_stop mpi_cli_periodic_3_4 mpi_cli_spinning_disc
                      PROPERTIES LABELS mpi TIMEOUT 900)
 # The killed-process test finds the run's processes by their command line: alone, not beside the
 # other runs of the same test.
 set_tests_properties(mpi_cli_killed_process PROPERTIES RUN_SERIAL TRUE)
 # Under ASan, whole stacks for OpenMPI's suppressed leaks, as for parallel_N_ranks above.
-set_tests_properties(mpi_cli_disc_2 mpi_cli_disc_3_4 mpi_cli_sphere mpi_cli_more_processes_than_particles
+set_tests_properties(mpi_cli_disc_2 mpi_cli_disc_1_3_4 mpi_cli_sphere mpi_cli_more_processes_than_particles
                      mpi_cli_resume mpi_cli_killed_process mpi_cli_health_stop mpi_cli_periodic_2
                      mpi_cli_periodic_3_4 mpi_cli_spinning_disc PROPERTIES ENVIRONMENT_MODIFICATION ASAN_OPTIONS=path_list_append:fast_unwind_on_malloc=0)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `sphfrac run` under mpirun against the run alone, through the command line (ctest, tests/CMakeLists.txt):
-#   same RANKS...   the paper disc (every paper term, 600 particles, 0.1 ms) on each rank count:
-#                   every frame h5diff-equal to the run alone
+#   same RANKS...   the paper disc (every paper term, 600 particles, 0.1 ms) on each rank count
+#                   (N, or NxT for N processes of T threads): every frame h5diff-equal to the run alone
 #   sphere RANKS... the same for a small 3D sphere
 #   tiny RANKS...   the disc at 4 particles: more processes than particles (some hold none)
 #   periodic RANKS... a slab periodic in x whose ends collide through the face (ghosts through it)
@@ -57,14 +57,17 @@ case "$MODE" in
       spin) ARGS=("$SRC/tests/parallel/spinning_disc.toml" -q) ;;
     esac
     "$SPHFRAC" run "${ARGS[@]}" -o "$WORK/alone" --checkpoint-every -1 > "$WORK/alone.log"
-    for n in "$@"; do
-      "${MPI[@]}" -np "$n" "$SPHFRAC" run "${ARGS[@]}" -o "$WORK/np$n" --checkpoint-every -1 \
-        --summary-json "$WORK/np$n.json" > "$WORK/np$n.log" \
-        || { cat "$WORK/np$n.log"; fail "the run on $n processes failed"; }
-      echo "$n processes: $(grep -oE '"(ghost_fraction|ghost_selections|recuts|migrated)": [0-9.e+-]+' "$WORK/np$n.json" | tr '\n' ' ')"
-      same_frames "$WORK/alone" "$WORK/np$n"
+    for spec in "$@"; do  # N processes, or NxT: N processes of T threads each
+      n=${spec%x*} threads=1
+      [[ $spec == *x* ]] && threads=${spec#*x}
+      OMP_NUM_THREADS=$threads "${MPI[@]}" -np "$n" -x OMP_NUM_THREADS "$SPHFRAC" run "${ARGS[@]}" \
+        -o "$WORK/np$spec" --checkpoint-every -1 --threads "$threads" \
+        --summary-json "$WORK/np$spec.json" > "$WORK/np$spec.log" \
+        || { cat "$WORK/np$spec.log"; fail "the run on $spec processes failed"; }
+      echo "$spec processes: $(grep -oE '"(ghost_fraction|ghost_selections|recuts|migrated)": [0-9.e+-]+' "$WORK/np$spec.json" | tr '\n' ' ')"
+      same_frames "$WORK/alone" "$WORK/np$spec"
       if [[ $MODE == spin && $n -gt 1 ]]; then
-        recuts=$(json_count recuts "$WORK/np$n.json") migrated=$(json_count migrated "$WORK/np$n.json")
+        recuts=$(json_count recuts "$WORK/np$spec.json") migrated=$(json_count migrated "$WORK/np$spec.json")
         [[ $recuts -ge 1 && $migrated -gt 0 ]] \
           || fail "the spinning disc on $n processes was cut again $recuts times, $migrated particles migrated"
       fi
