@@ -51,7 +51,9 @@ BENCHMARK(BM_LabelFragments)->Args({1000, 1})->Args({1000, 0})->Unit(benchmark::
 BENCHMARK(BM_LabelFragments)->Args({3163, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The same at 10^7 particles in 3D: a 216^3 cubic lattice, 6 neighbours within 1.5 dx.
-void BM_LabelFragments3D(benchmark::State& state) { label(state, damaged_lattice(int(state.range(0)), true, 3)); }
+void BM_LabelFragments3D(benchmark::State& state) {
+  label(state, damaged_lattice(int(state.range(0)), true, 3));
+}
 BENCHMARK(BM_LabelFragments3D)->Arg(216)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The whole snapshot analysis: labels, per-fragment properties and hulls, statistics.

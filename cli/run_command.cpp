@@ -220,10 +220,10 @@ int run_command(const RunArgs& a) {
     if (threads == 1)
       std::cout << fmt::format("  threads: one{}\n", where);
     else
-      std::cout << fmt::format("  threads: {} of the steps on {} threads, the rest on one ({}){}\n",
-                               fmt::format("{:.0f} %", 100.0 * s.parallel_steps / std::max<double>(1, s.steps_made())),
-                               threads, a.threads > 0 ? "--threads" : "measured step by step: the faster count",
-                               where);
+      std::cout << fmt::format(
+          "  threads: {} of the steps on {} threads, the rest on one ({}){}\n",
+          fmt::format("{:.0f} %", 100.0 * s.parallel_steps / std::max<double>(1, s.steps_made())), threads,
+          a.threads > 0 ? "--threads" : "measured step by step: the faster count", where);
     if (s.processes > 1)
       std::cout << fmt::format(
           "  processes: {} (Zoltan RCB shares); ghosts at the end {:.0f} % of the particles, summed over "

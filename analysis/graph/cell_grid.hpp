@@ -31,7 +31,6 @@ class CellGrid {
   std::uint64_t key_of(const std::array<std::int64_t, 3>& c) const {
     return (std::uint64_t(c[0]) << (2 * kBits)) | (std::uint64_t(c[1]) << kBits) | std::uint64_t(c[2]);
   }
-  const Cell* find(const std::array<std::int64_t, 3>& c) const;
 
   const std::vector<Eigen::Vector3d>& x_;
   int dim_;
@@ -41,16 +40,6 @@ class CellGrid {
   std::vector<Cell> cells_;                          ///< occupied cells, sorted by key
   std::vector<std::array<std::int64_t, 3>> coords_;  ///< integer coords of each occupied cell
 };
-
-inline const CellGrid::Cell* CellGrid::find(const std::array<std::int64_t, 3>& c) const {
-  constexpr std::int64_t kMax = (std::int64_t(1) << kBits) - 1;
-  for (int a = 0; a < 3; ++a)
-    if (c[a] < 0 || c[a] > kMax) return nullptr;
-  const std::uint64_t key = key_of(c);
-  auto it = std::lower_bound(cells_.begin(), cells_.end(), key,
-                             [](const Cell& cell, std::uint64_t k) { return cell.key < k; });
-  return (it != cells_.end() && it->key == key) ? &*it : nullptr;
-}
 
 template <class F>
 void CellGrid::for_each_pair_within(double radius, F&& f) const {
@@ -64,6 +53,11 @@ void CellGrid::for_each_pair_within(double radius, F&& f) const {
         const bool positive = dz > 0 || (dz == 0 && (dy > 0 || (dy == 0 && dx > 0)));
         if (positive) stencil.push_back({dx, dy, dz});
       }
+  // The cells are visited in key order, and the key of a cell's neighbour at a fixed offset grows
+  // with the cell's key: one cursor per offset walks forward through the cells instead of a
+  // binary search per lookup.
+  constexpr std::int64_t kMax = (std::int64_t(1) << kBits) - 1;
+  std::vector<std::size_t> cursor(stencil.size(), 0);
   for (std::size_t c = 0; c < cells_.size(); ++c) {
     const Cell& a = cells_[c];
     for (std::uint32_t p = a.begin; p < a.end; ++p)
@@ -71,10 +65,16 @@ void CellGrid::for_each_pair_within(double radius, F&& f) const {
         const std::uint32_t i = order_[p], j = order_[q];
         if ((x_[i] - x_[j]).squaredNorm() < r2) f(i, j);
       }
-    for (const auto& off : stencil) {
+    for (std::size_t s = 0; s < stencil.size(); ++s) {
       const auto& cc = coords_[c];
-      const Cell* b = find({cc[0] + off[0], cc[1] + off[1], cc[2] + off[2]});
-      if (!b) continue;
+      const std::array<std::int64_t, 3> nc{cc[0] + stencil[s][0], cc[1] + stencil[s][1],
+                                           cc[2] + stencil[s][2]};
+      if (std::any_of(nc.begin(), nc.end(), [](std::int64_t v) { return v < 0 || v > kMax; })) continue;
+      const std::uint64_t key = key_of(nc);
+      std::size_t& k = cursor[s];
+      while (k < cells_.size() && cells_[k].key < key) ++k;
+      if (k == cells_.size() || cells_[k].key != key) continue;
+      const Cell* b = &cells_[k];
       for (std::uint32_t p = a.begin; p < a.end; ++p)
         for (std::uint32_t q = b->begin; q < b->end; ++q) {
           const std::uint32_t i = order_[p], j = order_[q];

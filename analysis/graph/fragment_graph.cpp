@@ -1,8 +1,7 @@
 #include "analysis/graph/fragment_graph.hpp"
 
 #include <algorithm>
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/connected_components.hpp>
+#include <boost/graph/incremental_components.hpp>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -13,8 +12,6 @@
 
 namespace analysis {
 namespace {
-
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
 
 std::int64_t id_of(const ParticleSet& p, std::size_t i) {
   return p.id.size() == p.size() ? p.id[i] : std::int64_t(i);
@@ -79,18 +76,20 @@ FragmentLabels label_fragments(const ParticleSet& p, const LinkOptions& options)
   out.link_length = options.link_length ? *options.link_length : options.link_factor * out.spacing;
 
   const auto intact = [&](std::size_t i) { return p.damage[i] < options.damage_threshold; };
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  // The connected components of the graph whose edges link intact particles closer than the link
+  // length, grown edge by edge (Boost.Graph's incremental components: union-find with union by
+  // rank and path compression), so that the edges are never stored: two words a particle.
+  std::vector<std::uint32_t> rank(p.size()), parent(p.size());
+  boost::disjoint_sets<std::uint32_t*, std::uint32_t*> sets(rank.data(), parent.data());
+  for (std::size_t i = 0; i < p.size(); ++i) sets.make_set(std::uint32_t(i));
   if (out.link_length > 0.0 && p.size() > 1) {
-    edges.reserve(p.size() * (p.dim == 3 ? 7 : 4));
     CellGrid grid(p.x, p.dim, out.link_length);
     grid.for_each_pair_within(out.link_length, [&](std::uint32_t i, std::uint32_t j) {
-      if (intact(i) && intact(j)) edges.emplace_back(i, j);
+      if (intact(i) && intact(j)) sets.union_set(i, j);
     });
   }
-  const Graph graph(edges.begin(), edges.end(), p.size());
-  edges = {};
   std::vector<int> component(p.size());
-  boost::connected_components(graph, component.data());
+  for (std::size_t i = 0; i < p.size(); ++i) component[i] = int(sets.find_set(std::uint32_t(i)));
 
   // Debris vertices are isolated components in the graph; drop them and compact the rest.
   std::vector<int> remap(p.size(), -1);
