@@ -96,6 +96,11 @@ done
   share_of() {  # part json
     jq --arg p "$1" '([.time_by_part[] | select(.part == $p) | .seconds] | add // 0) / .step_seconds' "$2"
   }
+  step_figures() {  # json files: sets ms (a step), share (ghost exchange) and cut (rebalance), medians
+    ms=$(for f in "$@"; do jq '1000 * .step_seconds / .steps_this_run' "$f"; done | median)
+    share=$(for f in "$@"; do share_of "ghost exchange" "$f"; done | median)
+    cut=$(for f in "$@"; do share_of rebalance "$f"; done | median)
+  }
   echo "| case | processes x threads | particles | steps | ms a step (median) | speed-up over 1 x 1 | ghost exchange share of the step | rebalance share | ghosts at the end (per particle, all processes) |"
   echo "|---|---|---:|---:|---:|---:|---:|---:|---:|"
   for c in "${CASES[@]}"; do
@@ -105,9 +110,7 @@ done
     for cfg in "${CONFIGS[@]}"; do
       read -r procs threads <<< "$cfg"
       files=("$WORK/$key-$procs-$threads-"*.json)
-      ms=$(for f in "${files[@]}"; do jq '1000 * .step_seconds / .steps_this_run' "$f"; done | median)
-      share=$(for f in "${files[@]}"; do share_of "ghost exchange" "$f"; done | median)
-      cut=$(for f in "${files[@]}"; do share_of rebalance "$f"; done | median)
+      step_figures "${files[@]}"
       [[ -n $base ]] || base=$ms
       f=${files[0]}
       printf '| %s | %s x %s | %s | %s | %.3g | %.2f | %.1f %% | %.1f %% | %.2f |\n' "$name" "$procs" "$threads" \
@@ -127,9 +130,7 @@ done
   for cfg in "${SPIN_CONFIGS[@]}"; do
     read -r procs threads <<< "$cfg"
     files=("$WORK/spin-$procs-$threads-"*.json)
-    ms=$(for f in "${files[@]}"; do jq '1000 * .step_seconds / .steps_this_run' "$f"; done | median)
-    share=$(for f in "${files[@]}"; do share_of "ghost exchange" "$f"; done | median)
-    cut=$(for f in "${files[@]}"; do share_of rebalance "$f"; done | median)
+    step_figures "${files[@]}"
     [[ -n $base ]] || base=$ms
     f=${files[0]}
     printf '| %s x %s | %.3g | %.2f | %.1f %% | %.1f %% | %s | %s | %s | %.3f |\n' "$procs" "$threads" "$ms" \
