@@ -93,8 +93,8 @@ done
   printf 'runs, and every figure here carries that uncertainty.\n\n'
 
 
-  share_of() {  # part json
-    jq --arg p "$1" '([.time_by_part[] | select(.part == $p) | .seconds] | add // 0) / .step_seconds' "$2"
+  share_of() {  # part json: its share of the step, in per cent (jq may print 1e-05: no bc on it)
+    jq --arg p "$1" '100 * ([.time_by_part[] | select(.part == $p) | .seconds] | add // 0) / .step_seconds' "$2"
   }
   step_figures() {  # json files: sets ms (a step), share (ghost exchange) and cut (rebalance), medians
     ms=$(for f in "$@"; do jq '1000 * .step_seconds / .steps_this_run' "$f"; done | median)
@@ -115,7 +115,7 @@ done
       f=${files[0]}
       printf '| %s | %s x %s | %s | %s | %.3g | %.2f | %.1f %% | %.1f %% | %.2f |\n' "$name" "$procs" "$threads" \
         "$(jq .particles "$f")" "$(jq .steps_this_run "$f")" "$ms" "$(echo "$base / $ms" | bc -l)" \
-        "$(echo "100 * $share" | bc -l)" "$(echo "100 * $cut" | bc -l)" "$(jq .ghost_fraction "$f")"
+        "$share" "$cut" "$(jq .ghost_fraction "$f")"
     done
   done
   echo
@@ -134,7 +134,7 @@ done
     [[ -n $base ]] || base=$ms
     f=${files[0]}
     printf '| %s x %s | %.3g | %.2f | %.1f %% | %.1f %% | %s | %s | %s | %.3f |\n' "$procs" "$threads" "$ms" \
-      "$(echo "$base / $ms" | bc -l)" "$(echo "100 * $share" | bc -l)" "$(echo "100 * $cut" | bc -l)" \
+      "$(echo "$base / $ms" | bc -l)" "$share" "$cut" \
       "$(jq .ghost_selections "$f")" "$(jq .recuts "$f")" "$(jq .migrated "$f")" "$(jq .ghost_fraction "$f")"
   done
   echo
