@@ -220,7 +220,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
     if (processes->any(!why.empty()))  // refused by all, as a run alone refuses it: nothing written
       throw io::OutputError(h5, why.empty() ? "frame refused on another process" : "frame refused: " + why);
     const auto fill = [&](const std::filesystem::path& temporary) {
-      parallel::write_frame_block(*opt.processes, parallel::path_of_root(*opt.processes, temporary), block,
+      parallel::write_frame_block(parallel::path_of_root(*opt.processes, temporary), block,
                                   static_cast<std::int64_t>(s.particles));
     };
     if (writer) {

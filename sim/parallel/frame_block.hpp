@@ -18,19 +18,31 @@ struct FrameBlock {
 /// From every process's frame of its owned particles, this process's block of `total` particles.
 /// Collective.
 inline FrameBlock frame_block(const Processes& processes, const io::Frame& mine, std::int64_t total) {
+  // Every field of a particle in one record: one exchange for the frame.
+  std::size_t width = 0;
+  for (const auto& f : mine.fields) width += static_cast<std::size_t>(f.components);
+  std::vector<double> mine_values(mine.id.size() * width);
+  for (std::size_t i = 0, at = 0; i < mine.id.size(); ++i)
+    for (const auto& f : mine.fields)
+      for (int c = 0; c < f.components; ++c) mine_values[at++] = f.data[i * f.components + c];
+  const Processes::IdBlock block = processes.block_by_id(mine.id, mine_values, width, total);
   FrameBlock b;
   b.frame.time = mine.time;
   b.frame.time_since_contact = mine.time_since_contact;
   b.frame.step = mine.step;
-  Processes::IdBlock block;
-  block.begin = block.end = 0;
-  for (const auto& f : mine.fields) {
-    block = processes.block_by_id(mine.id, f.data, static_cast<std::size_t>(f.components), total);
-    b.frame.fields.push_back({f.name, f.components, std::move(block.values)});
-  }
   b.first_id = block.begin;
-  b.frame.id.resize(static_cast<std::size_t>(block.end - block.begin));
+  const auto n = static_cast<std::size_t>(block.end - block.begin);
+  b.frame.id.resize(n);
   std::iota(b.frame.id.begin(), b.frame.id.end(), block.begin);
+  std::size_t offset = 0;
+  for (const auto& f : mine.fields) {
+    io::FrameField field{f.name, f.components, std::vector<double>(n * f.components)};
+    for (std::size_t k = 0; k < n; ++k)
+      for (int c = 0; c < f.components; ++c)
+        field.data[k * f.components + c] = block.values[k * width + offset + c];
+    offset += static_cast<std::size_t>(f.components);
+    b.frame.fields.push_back(std::move(field));
+  }
   return b;
 }
 

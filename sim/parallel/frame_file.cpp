@@ -20,15 +20,12 @@ std::filesystem::path path_of_root(const Communicator& comm, const std::filesyst
   return root;
 }
 
-void write_frame_block(const Communicator& comm, const std::filesystem::path& file, const FrameBlock& block,
-                       std::int64_t total) {
+void write_frame_block(const std::filesystem::path& file, const FrameBlock& block, std::int64_t total) {
   io::SilenceHdf5 silence;
   auto fail = [&](const std::string& what) { throw io::OutputError(file, what + ": " + io::hdf5_reason()); };
   const hid_t fapl = io::make_file_access();
   if (fapl < 0) fail("file access list");
   io::Hid fapl_owner(fapl, H5Pclose);
-  // Every process opens the file MPI_COMM_WORLD made (Communicator's processes).
-  (void)comm;
   if (H5Pset_fapl_mpio(fapl, MPI_COMM_WORLD, MPI_INFO_NULL) < 0) fail("MPI-IO file access");
   io::Hid f(H5Fopen(file.c_str(), H5F_ACC_RDWR, fapl), H5Fclose);
   if (!f.valid()) fail("cannot open the frame file for the processes' rows");

@@ -16,8 +16,8 @@ namespace sim::parallel {
 std::filesystem::path path_of_root(const Communicator& comm, const std::filesystem::path& path);
 
 /// Writes the block's id and field rows into `file` (made for `total` particles), all processes
-/// at once. Throws io::OutputError naming the file. Collective.
-void write_frame_block(const Communicator& comm, const std::filesystem::path& file, const FrameBlock& block,
-                       std::int64_t total);
+/// of the run at once (MPI_COMM_WORLD, Communicator's processes). Throws io::OutputError naming
+/// the file. Collective.
+void write_frame_block(const std::filesystem::path& file, const FrameBlock& block, std::int64_t total);
 
 }  // namespace sim::parallel

@@ -38,12 +38,42 @@ void append_bytes(std::vector<std::byte>& out, const T& value) {
   const auto* b = reinterpret_cast<const std::byte*>(&value);
   out.insert(out.end(), b, b + sizeof(T));
 }
-template <class T>
-T read_bytes(const std::byte*& in) {
-  T value;
-  std::memcpy(static_cast<void*>(&value), in, sizeof(T));
-  in += sizeof(T);
-  return value;
+/// Records (id, then `components` values) of the given particles, each to the process
+/// destination(id) picks.
+template <class Destination>
+std::vector<std::vector<std::byte>> records_by_destination(const std::vector<std::int64_t>& ids,
+                                                           const std::vector<double>& values,
+                                                           std::size_t components, int ranks,
+                                                           Destination destination) {
+  if (values.size() != ids.size() * components)
+    throw std::logic_error("values by id: values are not components per id");
+  std::vector<std::vector<std::byte>> out(ranks);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    auto& o = out[destination(ids[i])];
+    append_bytes(o, ids[i]);
+    for (std::size_t c = 0; c < components; ++c) append_bytes(o, values[i * components + c]);
+  }
+  return out;
+}
+
+/// The values of ids [begin, begin + n) from the records received, in id order; every id must
+/// arrive exactly once.
+std::vector<double> values_of_records(const std::vector<std::vector<std::byte>>& received,
+                                      std::size_t components, std::int64_t begin, std::size_t n) {
+  std::vector<double> values(n * components);
+  std::vector<char> seen(n, 0);
+  std::size_t got = 0;
+  for (const auto& buffer : received)
+    for (MessageReader in(buffer); !in.done(); ++got) {
+      const auto id = in.read<std::int64_t>();
+      const auto k = static_cast<std::size_t>(id - begin);
+      if (id < begin || k >= n || seen[k])
+        throw std::logic_error(fmt::format("values by id: particle id {} repeated or out of range", id));
+      seen[k] = 1;
+      for (std::size_t c = 0; c < components; ++c) values[k * components + c] = in.read<double>();
+    }
+  if (got != n) throw std::logic_error(fmt::format("values by id: {} of {} particles arrived", got, n));
+  return values;
 }
 
 /// Keep rows `rows` (indices, in the order given) of every field and of the flaw lists.
@@ -101,10 +131,7 @@ double MpiHalo<D>::sum(double local) const {
   std::vector<std::byte> mine;
   append_bytes(mine, local);
   double total = 0;
-  for (const auto& b : comm_.allgather(mine)) {
-    const std::byte* in = b.data();
-    total += read_bytes<double>(in);
-  }
+  for (const auto& b : comm_.allgather(mine)) total += MessageReader(b).read<double>();
   return total;
 }
 
@@ -254,8 +281,8 @@ void MpiHalo<D>::select_ghosts(Particles<D>& p, double support) {
   std::vector<std::vector<std::byte>> out(ranks);
   for (int r = 0; r < ranks; ++r) {
     if (r == me) continue;
-    const std::byte* in = boxes[r].data();
-    const Vec<D> rlo = read_bytes<Vec<D>>(in), rhi = read_bytes<Vec<D>>(in);
+    MessageReader in(boxes[r]);
+    const Vec<D> rlo = in.read<Vec<D>>(), rhi = in.read<Vec<D>>();
     for (std::size_t i = 0; i < owned; ++i)
       if (distance2_to_box(p.x[i], rlo, rhi) < reach2) {
         send_[r].push_back(static_cast<std::uint32_t>(i));
@@ -388,78 +415,34 @@ template <int D>
 std::vector<double> MpiHalo<D>::gather_by_id(const std::vector<std::int64_t>& ids,
                                              const std::vector<double>& values,
                                              std::size_t components) const {
-  if (values.size() != ids.size() * components)
-    throw std::logic_error("gather_by_id: values are not components per id");
-  std::vector<std::byte> mine;
-  mine.reserve(ids.size() * (sizeof(std::int64_t) + components * sizeof(double)));
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    append_bytes(mine, ids[i]);
-    for (std::size_t c = 0; c < components; ++c) append_bytes(mine, values[i * components + c]);
-  }
-  const std::vector<std::byte> all = comm_.gather_to_root(mine);
+  const auto total = static_cast<std::size_t>(comm_.sum(static_cast<std::int64_t>(ids.size())));
+  const auto in = comm_.exchange(
+      records_by_destination(ids, values, components, comm_.size(), [](std::int64_t) { return 0; }));
   if (comm_.rank() != 0) return {};
-  const std::size_t record = sizeof(std::int64_t) + components * sizeof(double);
-  const std::size_t n = all.size() / record;
-  std::vector<double> out(n * components);
-  std::vector<char> seen(n, 0);
-  const std::byte* at = all.data();
-  for (std::size_t r = 0; r < n; ++r) {
-    const auto id = read_bytes<std::int64_t>(at);
-    if (id < 0 || static_cast<std::size_t>(id) >= n || seen[id])
-      throw std::logic_error(
-          fmt::format("gather_by_id: particle id {} missing, repeated or out of range", id));
-    seen[id] = 1;
-    for (std::size_t c = 0; c < components; ++c) out[id * components + c] = read_bytes<double>(at);
-  }
-  return out;
+  return values_of_records(in, components, 0, total);
 }
 
 template <int D>
-typename Halo<D>::IdBlock MpiHalo<D>::block_by_id(const std::vector<std::int64_t>& ids,
-                                                  const std::vector<double>& values, std::size_t components,
-                                                  std::int64_t total) const {
-  if (values.size() != ids.size() * components)
-    throw std::logic_error("block_by_id: values are not components per id");
+Processes::IdBlock MpiHalo<D>::block_by_id(const std::vector<std::int64_t>& ids,
+                                           const std::vector<double>& values, std::size_t components,
+                                           std::int64_t total) const {
   const int ranks = comm_.size();
   const auto begin_of = [&](int r) { return total * r / ranks; };
   // The block an id falls in: the largest r with begin_of(r) <= id.
   const auto block_of = [&](std::int64_t id) {
-    int r = static_cast<int>(id * ranks / std::max<std::int64_t>(total, 1));
+    if (id < 0 || id >= total)
+      throw std::logic_error(fmt::format("block_by_id: particle id {} outside [0, {})", id, total));
+    int r = static_cast<int>(id * ranks / total);
     while (r + 1 < ranks && begin_of(r + 1) <= id) ++r;
     while (r > 0 && begin_of(r) > id) --r;
     return r;
   };
-  std::vector<std::vector<std::byte>> out(ranks);
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (ids[i] < 0 || ids[i] >= total)
-      throw std::logic_error(fmt::format("block_by_id: particle id {} outside [0, {})", ids[i], total));
-    auto& o = out[block_of(ids[i])];
-    append_bytes(o, ids[i]);
-    for (std::size_t c = 0; c < components; ++c) append_bytes(o, values[i * components + c]);
-  }
-  const auto in = comm_.exchange(out);
-  typename Halo<D>::IdBlock block;
+  Processes::IdBlock block;
   block.begin = begin_of(comm_.rank());
   block.end = begin_of(comm_.rank() + 1);
-  const auto n = static_cast<std::size_t>(block.end - block.begin);
-  block.values.resize(n * components);
-  std::vector<char> seen(n, 0);
-  std::size_t got = 0;
-  for (const auto& buffer : in) {
-    const std::byte* at = buffer.data();
-    const std::byte* end = at + buffer.size();
-    while (at < end) {
-      const auto id = read_bytes<std::int64_t>(at);
-      const auto k = static_cast<std::size_t>(id - block.begin);
-      if (id < block.begin || id >= block.end || seen[k])
-        throw std::logic_error(fmt::format("block_by_id: particle id {} repeated or not of this block", id));
-      seen[k] = 1;
-      ++got;
-      for (std::size_t c = 0; c < components; ++c) block.values[k * components + c] = read_bytes<double>(at);
-    }
-  }
-  if (got != n)
-    throw std::logic_error(fmt::format("block_by_id: {} of the block's {} particles arrived", got, n));
+  block.values =
+      values_of_records(comm_.exchange(records_by_destination(ids, values, components, ranks, block_of)),
+                        components, block.begin, static_cast<std::size_t>(block.end - block.begin));
   return block;
 }
 

@@ -44,9 +44,8 @@ class MpiHalo final : public Halo<D> {
   std::vector<double> gather_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& values,
                                    std::size_t components) const override;
   bool root() const override { return comm_.rank() == 0; }
-  typename Halo<D>::IdBlock block_by_id(const std::vector<std::int64_t>& ids,
-                                        const std::vector<double>& values, std::size_t components,
-                                        std::int64_t total) const override;
+  Processes::IdBlock block_by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& values,
+                                 std::size_t components, std::int64_t total) const override;
   double sum(double local) const override;
   double min(double local) const override { return comm_.min(local); }
   double max(double local) const override { return comm_.max(local); }
