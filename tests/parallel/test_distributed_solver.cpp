@@ -98,8 +98,8 @@ TEST(DistributedSolver, PaperDiscOnSeveralProcessesIsBitIdenticalToOne) {
 }
 
 TEST(DistributedSolver, ParticlesMigratingAtEveryCutChangeNoBit) {
-  // The domains cut again at every new choice of ghosts (a rule no run would use), so that many
-  // particles change process during the run.
+  // The domains cut again at every new choice of ghosts (a rule no run would use), so that
+  // particles change process again and again during the run.
   sim::HaloCounts counts;
   expect_spread_run_is_the_run_alone({.imbalance = -1, .ghost_growth = 0}, counts);
   if (Communicator().size() > 1) {

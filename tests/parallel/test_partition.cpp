@@ -152,7 +152,8 @@ TEST(PartitionRcb, AsManyPointsAsRanksGivesEachRankOne) {
 
 TEST(PartitionRcb, FewerPointsThanRanksCutAgainWhereTheyAreChangesNothing) {
   // A rebalance of a run with ranks that own nothing: the points already sit with the ranks the
-  // cut gives them, so nothing changes (Zoltan reports no change with an error on the empty ranks).
+  // cut gives them, so nothing changes (with complete lists, RETURN_LISTS PARTS, Zoltan 3.83 failed
+  // here with ZOLTAN_MEMERR on the empty ranks).
   Communicator comm;
   if (comm.size() < 3) GTEST_SKIP() << "needs ranks left without a point";
   const Cloud cloud = random_cloud(comm.size() - 2, [](const Point&) { return 4.0; });
