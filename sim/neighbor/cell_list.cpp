@@ -287,9 +287,11 @@ void brute_force_neighbors(const std::vector<Vec<D>>& x, const Kernel<D>& kernel
     for (std::size_t j = i + 1; j < n; ++j) {
       const Vec<D> d = box.wrap(x[i] - x[j]);
       if (d.squaredNorm() >= support2) continue;
-      const std::size_t k = out.j.size();
-      resize_pairs(out, k + 1);
-      fill_pair(out, k, static_cast<std::uint32_t>(j), d.norm(), kernel);
+      double w = 0, dw_over_r = 0;  // the reference grows pair by pair (fit() does not keep contents)
+      kernel.w_and_dw_over_r(d.norm(), w, dw_over_r);
+      out.j.push_back(static_cast<std::uint32_t>(j));
+      out.w.push_back(w);
+      out.dw_over_r.push_back(dw_over_r);
     }
     out.offset[i + 1] = static_cast<std::uint32_t>(out.j.size());
   }

@@ -111,12 +111,17 @@ struct NeighborList {
   bool periodic_ = false;
 };
 
-/// resize() that grows capacity by an eighth, not the library's doubling: the pair arrays are most
-/// of the memory, and a pair count that creeps up during a run would otherwise leave them with up
-/// to twice the room they need.
+/// resize() for the pair arrays and their scratch, whose every element the caller then overwrites.
+/// They are most of the memory, so when n outgrows the capacity the old storage is released before
+/// the new one is taken (no copy, and no moment holding both: that moment was the run's peak), and
+/// the new capacity leaves a slack of 1/32 (an eighth left up to 12 % of them unused; the library's
+/// doubling, up to half) for a pair count that creeps up during a run.
 template <class V>
 void fit(V& v, std::size_t n) {
-  if (n > v.capacity()) v.reserve(n + n / 8);
+  if (n > v.capacity()) {
+    V().swap(v);
+    v.reserve(n + n / 32);
+  }
   v.resize(n);
 }
 
