@@ -599,10 +599,10 @@ Energies Solver<D>::energies() const {
   // Each particle's terms on the step's threads, then reproducible sums: the same bits whatever
   // the thread count or the spread over processes.
   const std::size_t n = p_.owned();
-  energy_terms_.resize(n);
+  sum_terms_.resize(2 * n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
-    auto& t = energy_terms_[i];
+    double* t = sum_terms_.data() + 2 * i;
     t[0] = 0.5 * p_.mass[i] * synchronized_velocity(i).squaredNorm();
     const Material& m = setup_.materials[p_.material[i]];
     const Mat3& s = p_.stress[i];
@@ -614,8 +614,8 @@ Energies Solver<D>::energies() const {
     if (m.shear > 0) t[1] += p_.mass[i] / p_.rho[i] * (dev.array() * dev.array()).sum() / (4.0 * m.shear);
   }
   Energies e;
-  e.kinetic = reproducible_sum(energy_terms_.data()->data(), n, 2, reduce());
-  e.elastic = reproducible_sum(energy_terms_.data()->data() + 1, n, 2, reduce());
+  e.kinetic = reproducible_sum(sum_terms_.data(), n, 2, reduce());
+  e.elastic = reproducible_sum(sum_terms_.data() + 1, n, 2, reduce());
   energies_ = e;
   energies_version_ = state_version_;
   return e;
@@ -623,11 +623,12 @@ Energies Solver<D>::energies() const {
 
 template <int D>
 Vec<D> Solver<D>::momentum() const {
-  momentum_terms_.resize(p_.owned());
-  for (std::size_t i = 0; i < p_.owned(); ++i) momentum_terms_[i] = p_.mass[i] * synchronized_velocity(i);
+  const std::size_t n = p_.owned();
+  sum_terms_.resize(D * n);
+  for (std::size_t i = 0; i < n; ++i)
+    Eigen::Map<Vec<D>>(sum_terms_.data() + D * i) = p_.mass[i] * synchronized_velocity(i);
   Vec<D> mom;
-  for (int a = 0; a < D; ++a)
-    mom[a] = reproducible_sum(momentum_terms_.data()->data() + a, p_.owned(), D, reduce());
+  for (int a = 0; a < D; ++a) mom[a] = reproducible_sum(sum_terms_.data() + a, n, D, reduce());
   return mom;
 }
 

@@ -176,8 +176,9 @@ class Solver {
   ThreadTuner tuner_;
   NeighborList<D> pairs_;
   std::vector<MatD<D>> scaled_stress_;  ///< sigma_i B_i^T / rho_i^2 of the momentum sweep (scratch)
-  mutable std::vector<std::array<double, 2>> energy_terms_;  ///< energies(): kinetic, elastic (scratch)
-  mutable std::vector<Vec<D>> momentum_terms_;               ///< momentum(): m v per particle (scratch)
+  /// The per-particle terms of energies() (kinetic, elastic) and momentum() (m v), interleaved, for
+  /// their reproducible sums: one scratch for both (they never overlap).
+  mutable std::vector<double> sum_terms_;
   // Every change of state goes through evaluate_forces() or the non-const particles(), which count
   // it here; energies() is recomputed only for a state it has not seen.
   std::uint64_t state_version_ = 0;
