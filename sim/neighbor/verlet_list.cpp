@@ -1,15 +1,27 @@
 #include "sim/neighbor/verlet_list.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace sim {
 
 template <int D>
 bool VerletList<D>::moved_too_far(const std::vector<Vec<D>>& x, double half_skin) const {
-  const double limit2 = half_skin * half_skin;
+  // A pair has closed by |d_i - d_j| <= |d_i - c| + |d_j - c| for the displacements d since the
+  // search and any common shift c: measured from the middle of the displacements' bounding box, a
+  // body in flight (or any rigid translation) never needs a new search; c = 0 is the old rule.
   const auto& box = cells_.box();
+  Vec<D> lo = Vec<D>::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Vec<D> d = box.wrap(x[i] - reference_[i]);
+    lo = lo.cwiseMin(d);
+    hi = hi.cwiseMax(d);
+  }
+  const Vec<D> c = 0.5 * (lo + hi);
+  if (!c.allFinite()) return true;  // NaN (or no particle): search again
+  const double limit2 = half_skin * half_skin;
   for (std::size_t i = 0; i < x.size(); ++i)
-    if (!(box.wrap(x[i] - reference_[i]).squaredNorm() <= limit2)) return true;  // NaN: search again
+    if (!((box.wrap(x[i] - reference_[i]) - c).squaredNorm() <= limit2)) return true;  // NaN: search again
   return false;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Verlet list: the cell list searches a radius of support + skin, and only when some particle has
-// moved more than skin/2 since that search (so no pair can have closed by more than the skin).
+// moved more than skin/2 since that search, relative to the particles' common motion (so no pair
+// can have closed by more than the skin).
 // Every step in between just filters the candidates and computes the pairs' kernel values. The output is
 // the canonical neighbour order (ascending j), identical to a fresh cell-list search.
 #include <cstdint>

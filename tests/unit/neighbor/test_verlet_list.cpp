@@ -1,5 +1,6 @@
 // The Verlet list gives bit for bit the cell list's neighbour list at every step while particles
-// move, searches again only when some particle has moved half the skin, and never misses a pair.
+// move, searches again only when some particle has moved half the skin relative to the common
+// motion, and never misses a pair.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -16,9 +17,10 @@ void expect_identical(const sim::NeighborList<D>& a, const sim::NeighborList<D>&
   EXPECT_EQ(a.dw_over_r, b.dw_over_r);
 }
 
-// Random walk of a random cloud: compare with a fresh cell-list search at every step.
+// Random walk of a random cloud, all of it also drifting by `drift` a step: compare with a fresh
+// cell-list search at every step.
 template <int D>
-std::int64_t walk(const sim::PeriodicBox<D>& box, double step, int steps) {
+std::int64_t walk(const sim::PeriodicBox<D>& box, double step, int steps, double drift = 0) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 1), du(-1, 1);
   std::vector<sim::Vec<D>> x(600);
@@ -34,7 +36,7 @@ std::int64_t walk(const sim::PeriodicBox<D>& box, double step, int steps) {
     expect_identical(a, b);
     if (::testing::Test::HasFatalFailure()) return -1;
     for (auto& p : x) {
-      for (int a = 0; a < D; ++a) p[a] += step * du(rng);
+      for (int a = 0; a < D; ++a) p[a] += step * du(rng) + drift;
       p = box.fold(p);
     }
   }
@@ -58,5 +60,21 @@ TEST(VerletList, SameAsCellListAcrossPeriodicBoundaries) {
 TEST(VerletList, SameAsCellList3D) { walk<3>({}, 0.004, 20); }
 
 TEST(VerletList, StillParticlesAreSearchedOnce) { EXPECT_EQ(walk<2>({}, 0.0, 10), 1); }
+
+TEST(VerletList, ABodyInFlightIsSearchedOnce) {
+  // Each step moves the whole cloud by 1.1 skins (0.01 against 0.009): only relative motion counts.
+  EXPECT_EQ(walk<2>({}, 0.0, 10, 0.01), 1);
+  EXPECT_EQ(walk<3>({}, 0.0, 10, 0.01), 1);
+}
+
+TEST(VerletList, RelativeMotionOfADriftingCloudStillSearchesAgain) {
+  // The random walk of SameAsCellListWhileParticlesMove2D on top of a drift of 0.01 a step, also
+  // across a periodic boundary: the lists stay the cell list's, and the walk still needs searches.
+  EXPECT_GT(walk<2>({}, 0.002, 40, 0.01), 1);
+  sim::PeriodicBox<2> box;
+  box.periodic = {true, true};
+  box.max = {1.0, 1.0};
+  EXPECT_GT(walk<2>(box, 0.002, 30, 0.01), 1);
+}
 
 }  // namespace
