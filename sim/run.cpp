@@ -214,7 +214,7 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   };
   double last_frame_time = -1;
   // Spread over processes, each writes its block of the frame's rows into the file process 0 made.
-  auto write_frame_together = [&](const io::Frame& mine) {
+  auto write_frame_together = [&](const io::FrameSource& mine) {
     const FrameBlock block = frame_block(*processes, mine, static_cast<std::int64_t>(s.particles));
     const std::string why = io::frame_problem(block.frame);
     if (processes->any(!why.empty()))  // refused by all, as a run alone refuses it: nothing written
@@ -233,7 +233,8 @@ RunSummary run(const Scene& scene, const RunOptions& opt, const io::RestartState
   };
   auto write_frame = [&]() {
     const auto t0 = clock::now();
-    io::Frame frame = io::make_frame<D>(*solver, scene.output.fields, solver->time() - contact_time());
+    const io::FrameSource frame =
+        io::frame_source<D>(*solver, scene.output.fields, solver->time() - contact_time());
     if (processes)
       write_frame_together(frame);
     else

@@ -1,5 +1,6 @@
 #pragma once
-// Copy the requested particle fields of a solver state into a writer-neutral Frame.
+// The requested particle fields of a solver state as a writer-neutral FrameSource: each field is
+// made from the particles a block of rows at a time, as the writer asks for it.
 #include <string>
 #include <vector>
 
@@ -8,7 +9,9 @@
 
 namespace sim::io {
 
+/// The owned particles of `solver`; it reads the solver's arrays, so write it before the next step.
 template <int D>
-Frame make_frame(const Solver<D>& solver, const std::vector<std::string>& fields, double time_since_contact);
+FrameSource frame_source(const Solver<D>& solver, const std::vector<std::string>& fields,
+                         double time_since_contact);
 
 }  // namespace sim::io

@@ -83,8 +83,8 @@ void H5FileWriter::attr_strings(hid_t obj, const char* name, const std::vector<s
   write_strings(obj, name, values, false);
 }
 
-void H5FileWriter::dataset(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
-                           const void* data, std::size_t n, int components, const std::string& where) const {
+Hid H5FileWriter::dataset(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
+                          const void* data, std::size_t n, int components, const std::string& where) const {
   const int rank = components == 1 ? 1 : 2;
   const hsize_t dims[2] = {n, static_cast<hsize_t>(components)};
   hsize_t maxdims[2] = {0, 0};
@@ -94,6 +94,20 @@ void H5FileWriter::dataset(hid_t obj, const std::string& name, hid_t file_type, 
               "create " + where),
          H5Dclose);
   if (n > 0 && data) ok(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + where);
+  return ds;
+}
+
+void H5FileWriter::write_rows(hid_t ds, hid_t mem_type, const void* data, std::size_t begin, std::size_t end,
+                              int components, const std::string& where) const {
+  if (end <= begin) return;
+  const int rank = components == 1 ? 1 : 2;
+  const hsize_t start[2] = {begin, 0};
+  const hsize_t count[2] = {end - begin, static_cast<hsize_t>(components)};
+  Hid file_space(make(H5Dget_space(ds), "dataspace of " + where), H5Sclose);
+  ok(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr),
+     "select rows of " + where);
+  Hid mem_space(make(H5Screate_simple(rank, count, nullptr), "dataspace"), H5Sclose);
+  ok(H5Dwrite(ds, mem_type, mem_space, file_space, H5P_DEFAULT, data), "write " + where);
 }
 
 void H5FileWriter::string_dataset(hid_t obj, const std::string& name, const std::string& value,

@@ -35,9 +35,13 @@ class H5FileWriter {
   void attr_strings(hid_t obj, const char* name, const std::vector<std::string>& values) const;
 
   /// `n` values (rank 1) or n x components (rank 2), chunked, Fletcher32; `where` names it in errors.
-  /// With data null the dataset is made and left unwritten (for commit's `before_publish`).
-  void dataset(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
-               std::size_t n, int components, const std::string& where) const;
+  /// With data null the dataset is made and left unwritten (for write_rows, or commit's
+  /// `before_publish`). Returns the open dataset; close it before commit().
+  Hid dataset(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
+              std::size_t n, int components, const std::string& where) const;
+  /// Writes rows [begin, end) of the open dataset `ds` (of `components` per row) from `data`.
+  void write_rows(hid_t ds, hid_t mem_type, const void* data, std::size_t begin, std::size_t end,
+                  int components, const std::string& where) const;
   void doubles(hid_t obj, const std::string& name, const std::vector<double>& values,
                const std::string& where) const {
     dataset(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), values.size(), 1, where);

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -41,32 +43,75 @@ bool bad_name(const std::string& name) { return name.empty() || name == "." || n
 
 }  // namespace
 
-std::string frame_problem(const Frame& f) {
+namespace {
+
+static_assert(kFrameBlockRows == kChunkRowsMax, "a frame block is one chunk of its datasets");
+
+// A repeated id, if any. Ids are dense in practice (0 .. N-1), so a bit per id of their range
+// finds one without a copy of them; sparse ids are sorted in a copy.
+std::optional<std::int64_t> repeated_id(std::span<const std::int64_t> ids) {
+  if (ids.empty()) return {};
+  const auto [lo, hi] = std::minmax_element(ids.begin(), ids.end());
+  const std::uint64_t range = static_cast<std::uint64_t>(*hi) - static_cast<std::uint64_t>(*lo);
+  if (range < 8 * ids.size()) {
+    std::vector<bool> seen(range + 1);
+    for (std::int64_t id : ids) {
+      const auto k = static_cast<std::uint64_t>(id) - static_cast<std::uint64_t>(*lo);
+      if (seen[k]) return id;
+      seen[k] = true;
+    }
+    return {};
+  }
+  std::vector<std::int64_t> sorted(ids.begin(), ids.end());
+  std::sort(sorted.begin(), sorted.end());
+  if (auto dup = std::adjacent_find(sorted.begin(), sorted.end()); dup != sorted.end()) return *dup;
+  return {};
+}
+
+// Why a frame must be refused, from what it says without its values: times, ids, field names.
+std::string shape_problem(const FrameSource& f) {
   if (!std::isfinite(f.time) || !std::isfinite(f.time_since_contact))
     return fmt::format("time {} / time_since_contact {} is not finite", f.time, f.time_since_contact);
-  const std::size_t n = f.id.size();
-  std::vector<std::int64_t> ids = f.id;
-  std::sort(ids.begin(), ids.end());
-  if (auto dup = std::adjacent_find(ids.begin(), ids.end()); dup != ids.end())
-    return fmt::format("duplicate particle id {}", *dup);
+  if (const auto dup = repeated_id(f.id)) return fmt::format("duplicate particle id {}", *dup);
   std::set<std::string> names;
-  for (const FrameField& field : f.fields) {
+  for (const FieldSource& field : f.fields) {
     if (bad_name(field.name) || field.name == "id" || field.name == "timeseries")
       return fmt::format("invalid field name '{}'", field.name);
     if (!names.insert(field.name).second) return fmt::format("field '{}' given twice", field.name);
-    if (field.components < 1 || field.data.size() != n * static_cast<std::size_t>(field.components))
-      return fmt::format("field '{}' has {} values, expected {} particles x {} components", field.name,
-                         field.data.size(), n, field.components);
-    for (std::size_t k = 0; k < field.data.size(); ++k) {
-      if (!std::isfinite(field.data[k]))
-        return fmt::format("field '{}' is {} for particle id {} (component {})", field.name, field.data[k],
-                           f.id[k / field.components], k % field.components);
-    }
+    if (field.components < 1)
+      return fmt::format("field '{}' has {} components", field.name, field.components);
   }
   const auto pos = std::find_if(f.fields.begin(), f.fields.end(),
-                                [](const FrameField& field) { return field.name == "position"; });
+                                [](const FieldSource& field) { return field.name == "position"; });
   if (pos == f.fields.end()) return "no 'position' field";
   if (pos->components != 3) return "'position' must have 3 components (z = 0 in 2D)";
+  return {};
+}
+
+// Why rows [begin, end) of a field, `values`, must be refused (a value not finite), or "".
+std::string rows_problem(const std::string& name, int components, const double* values, std::size_t begin,
+                         std::size_t end, std::span<const std::int64_t> id) {
+  const std::size_t n = (end - begin) * static_cast<std::size_t>(components);
+  for (std::size_t k = 0; k < n; ++k)
+    if (!std::isfinite(values[k]))
+      return fmt::format("field '{}' is {} for particle id {} (component {})", name, values[k],
+                         id[begin + k / components], k % components);
+  return {};
+}
+
+}  // namespace
+
+std::string frame_problem(const Frame& f) {
+  const std::size_t n = f.id.size();
+  for (const FrameField& field : f.fields)
+    if (field.components >= 1 && field.data.size() != n * static_cast<std::size_t>(field.components))
+      return fmt::format("field '{}' has {} values, expected {} particles x {} components", field.name,
+                         field.data.size(), n, field.components);
+  if (std::string why = shape_problem(source_of(f)); !why.empty()) return why;
+  for (const FrameField& field : f.fields)
+    if (std::string why = rows_problem(field.name, field.components, field.data.data(), 0, n, f.id);
+        !why.empty())
+      return why;
   return {};
 }
 
@@ -255,25 +300,33 @@ RunWriter RunWriter::reopen(const fs::path& h5_path, std::size_t frames, Pending
   return w;
 }
 
+void RunWriter::write_frame(const FrameSource& frame, std::size_t block_rows) {
+  if (!impl_ || !impl_->open) throw OutputError({}, "write_frame on a closed RunWriter");
+  if (const std::string why = shape_problem(frame); !why.empty())
+    throw OutputError(impl_->h5_path, "frame refused: " + why);
+  write_frame_file(frame, frame.id.size(), std::max<std::size_t>(1, block_rows), {});
+}
+
 void RunWriter::write_frame(const Frame& frame) {
   if (!impl_ || !impl_->open) throw OutputError({}, "write_frame on a closed RunWriter");
   if (const std::string why = frame_problem(frame); !why.empty())
     throw OutputError(impl_->h5_path, "frame refused: " + why);
-  write_frame_file(frame, frame.id.size(), {});
+  write_frame(source_of(frame));
 }
 
 void RunWriter::write_frame_shell(const Frame& shape, std::size_t particles, const FrameFill& fill) {
   if (!impl_ || !impl_->open) throw OutputError({}, "write_frame on a closed RunWriter");
   if (!shape.id.empty()) throw OutputError(impl_->h5_path, "frame shell refused: it holds particles");
-  write_frame_file(shape, particles, fill);
+  write_frame_file(source_of(shape), particles, kFrameBlockRows, fill);
 }
 
-void RunWriter::write_frame_file(const Frame& frame, std::size_t n, const FrameFill& fill) {
+void RunWriter::write_frame_file(const FrameSource& frame, std::size_t n, std::size_t block_rows,
+                                 const FrameFill& fill) {
   Impl& m = *impl_;
   const fs::path file = m.frames_dir / frame_file_name(m.frames);
   const std::string label = m.relative_frame(m.frames);
   std::uintmax_t bytes = n * sizeof(std::int64_t) + m.pending_bytes();
-  for (const FrameField& f : frame.fields) bytes += n * f.components * sizeof(double);
+  for (const FieldSource& f : frame.fields) bytes += n * f.components * sizeof(double);
   m.require_room(bytes, file, "frame " + label);
   {
     H5FileWriter w(file);
@@ -287,17 +340,31 @@ void RunWriter::write_frame_file(const Frame& frame, std::size_t n, const FrameF
     w.attr_int64(root, "dimension", m.info.dimension);
     w.attr_double(root, "spacing", m.info.spacing);
     // Without data (a shell), the datasets are made and left for `fill`.
-    const auto data = [&](const auto& v) -> const void* { return fill ? nullptr : v.data(); };
-    w.dataset(root, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, data(frame.id), n, 1, label + ":/id");
-    for (const FrameField& f : frame.fields)
-      w.dataset(root, f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data(f.data), n, f.components,
-                label + ":/" + f.name);
+    w.dataset(root, "id", H5T_STD_I64LE, H5T_NATIVE_INT64, fill ? nullptr : frame.id.data(), n, 1,
+              label + ":/id");
+    std::vector<double> block;  // one block of one field: the only copy of the frame's values
+    for (const FieldSource& f : frame.fields) {
+      const std::string where = label + ":/" + f.name;
+      const Hid ds =
+          w.dataset(root, f.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, nullptr, n, f.components, where);
+      if (fill) continue;
+      block.resize(std::min(block_rows, n) * f.components);
+      for (std::size_t begin = 0; begin < n; begin += block_rows) {
+        const std::size_t end = std::min(n, begin + block_rows);
+        f.fill(begin, end, block.data());
+        // Refused here, the writer's temporary file is removed as `w` goes: nothing is published.
+        if (const std::string why = rows_problem(f.name, f.components, block.data(), begin, end, frame.id);
+            !why.empty())
+          throw OutputError(m.h5_path, "frame refused: " + why);
+        w.write_rows(ds, H5T_NATIVE_DOUBLE, block.data(), begin, end, f.components, where);
+      }
+    }
     m.write_rows(w, label);
     w.commit(fill);
   }
   m.clear_rows();
   XdmfFrame xf{m.relative_frame(m.frames), "", fmt::format("frame_{:06d}", m.frames), frame.time, n, {}};
-  for (const FrameField& f : frame.fields) xf.fields.push_back({f.name, f.components});
+  for (const FieldSource& f : frame.fields) xf.fields.push_back({f.name, f.components});
   m.xdmf_grids += xdmf_grid_text(xf);
   ++m.frames;
   write_xdmf_document(m.xdmf_path, xdmf_document(m.xdmf_grids));

@@ -34,8 +34,12 @@ struct RunEnd {
 };
 
 /// Why a frame must be refused (a field of the wrong length, a value not finite, a repeated id,
-/// no position), or "" if it is fine. write_frame checks it before anything is written.
+/// no position), or "" if it is fine. write_frame refuses such a frame with nothing published.
 std::string frame_problem(const Frame& frame);
+
+/// Rows of a frame made and written at a time: one chunk of its datasets (hdf5_support.hpp), so
+/// that each write fills whole chunks.
+constexpr std::size_t kFrameBlockRows = 8192;
 
 /// Time-series rows not yet in a frame file: the column names and, per column, the values.
 struct PendingRows {
@@ -59,7 +63,11 @@ class RunWriter {
   RunWriter& operator=(RunWriter&&) = delete;
 
   /// Writes RUN.frames/NNNNNN.h5 (NNNNNN = 0, 1, ... in call order) with the pending rows, then
-  /// the XDMF index. The frame is checked first, so a refused frame writes nothing.
+  /// the XDMF index. Each field is made and written `block_rows` rows at a time; its ids, names
+  /// and shape are checked before the file is begun and each block's values before they are
+  /// written, and a refused frame (OutputError) leaves nothing published, no temporary file behind
+  /// and the pending rows for the next frame.
+  void write_frame(const FrameSource& frame, std::size_t block_rows = kFrameBlockRows);
   void write_frame(const Frame& frame);
 
   /// The same file when processes write the particle values together (sim/parallel/frame_block.hpp):
@@ -89,7 +97,8 @@ class RunWriter {
 
  private:
   RunWriter();
-  void write_frame_file(const Frame& frame, std::size_t particles, const FrameFill& fill);
+  void write_frame_file(const FrameSource& frame, std::size_t particles, std::size_t block_rows,
+                        const FrameFill& fill);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -17,15 +17,20 @@ struct FrameBlock {
 
 /// From every process's frame of its owned particles, this process's block of `total` particles.
 /// Collective.
-inline FrameBlock frame_block(const Processes& processes, const io::Frame& mine, std::int64_t total) {
+inline FrameBlock frame_block(const Processes& processes, const io::FrameSource& mine, std::int64_t total) {
   // Every field of a particle in one record: one exchange for the frame.
   std::size_t width = 0;
   for (const auto& f : mine.fields) width += static_cast<std::size_t>(f.components);
   std::vector<double> mine_values(mine.id.size() * width);
-  for (std::size_t i = 0, at = 0; i < mine.id.size(); ++i)
-    for (const auto& f : mine.fields)
-      for (int c = 0; c < f.components; ++c) mine_values[at++] = f.data[i * f.components + c];
-  const Processes::IdBlock block = processes.block_by_id(mine.id, mine_values, width, total);
+  for (std::size_t i = 0; i < mine.id.size(); ++i) {
+    double* record = &mine_values[i * width];
+    for (const auto& f : mine.fields) {
+      f.fill(i, i + 1, record);
+      record += f.components;
+    }
+  }
+  const std::vector<std::int64_t> mine_ids(mine.id.begin(), mine.id.end());
+  const Processes::IdBlock block = processes.block_by_id(mine_ids, mine_values, width, total);
   FrameBlock b;
   b.frame.time = mine.time;
   b.frame.time_since_contact = mine.time_since_contact;

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -377,4 +378,112 @@ TEST_F(RunWriterTest, ReopenKeepsTheFramesBeforeTheCheckpointOnly) {
   ASSERT_EQ(ts.columns.at("time").size(), 3u);  // rows of frames 0 and 1, then the pending one
   EXPECT_EQ(ts.columns.at("kinetic_energy")[2], 4.5);
   EXPECT_EQ(count(slurp(dir_ / "run.xdmf"), "TopologyType=\"Polyvertex\""), 3u);
+}
+
+namespace {
+
+// `particles` particles whose values all differ, with position, mass and stress (1, 3 and 6
+// components); the fields' values live in the Frame, its ids too.
+Frame many_particles(std::size_t particles) {
+  Frame f;
+  f.time = 2e-6;
+  f.step = 7;
+  std::vector<double> pos, mass, stress;
+  for (std::size_t i = 0; i < particles; ++i) {
+    f.id.push_back(static_cast<std::int64_t>(particles - 1 - i));  // not in row order
+    pos.insert(pos.end(), {1e-3 * i, 2e-3 * i, 0.0});
+    mass.push_back(1.0 + i);
+    for (int c = 0; c < 6; ++c) stress.push_back(1e3 * i + c);
+  }
+  f.fields = {{"position", 3, pos}, {"mass", 1, mass}, {"stress", 6, stress}};
+  return f;
+}
+
+// Of dataset `name` of `file`: rows per chunk, and whether the Fletcher32 filter is on.
+std::pair<std::size_t, bool> chunking(const fs::path& file, const std::string& name) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t ds = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+  const hid_t dcpl = H5Dget_create_plist(ds);
+  hsize_t chunk[2] = {0, 0};
+  H5Pget_chunk(dcpl, 2, chunk);
+  unsigned flags = 0;
+  std::size_t nelmts = 0;
+  const bool fletcher32 =
+      H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &nelmts, nullptr, 0, nullptr, nullptr) >= 0;
+  H5Pclose(dcpl);
+  H5Dclose(ds);
+  H5Fclose(f);
+  return {static_cast<std::size_t>(chunk[0]), fletcher32};
+}
+
+}  // namespace
+
+// A frame is made and written a block of rows at a time (issue 14: no copy of the whole frame);
+// the file does not depend on the block size: chunk-sized blocks, blocks of 5 rows (each chunk
+// written in pieces) and one block of every row give the same datasets, chunks and checksums.
+TEST_F(RunWriterTest, FrameWrittenInBlocksEqualsOneWrittenAtOnce) {
+  const std::size_t n = 2 * sim::io::kFrameBlockRows + 100;  // three chunks, the last one short
+  const Frame f = many_particles(n);
+  std::vector<fs::path> files;
+  for (const std::size_t block_rows : {n, sim::io::kFrameBlockRows, std::size_t{5}}) {
+    const fs::path h5 = dir_ / ("blocks_" + std::to_string(block_rows) + ".h5");
+    sim::io::FrameSource source = sim::io::source_of(f);
+    std::size_t widest = 0, rows = 0;
+    for (auto& field : source.fields)
+      field.fill = [&, inner = field.fill](std::size_t begin, std::size_t end, double* out) {
+        widest = std::max(widest, end - begin);
+        rows += end - begin;
+        inner(begin, end, out);
+      };
+    RunWriter w(h5, test_info());
+    w.append_timeseries(test_row(0));
+    w.write_frame(source, block_rows);
+    EXPECT_EQ(widest, block_rows) << "no field is asked for more rows at a time than a block";
+    EXPECT_EQ(rows, n * f.fields.size()) << "every row of every field is made once";
+    files.push_back(testing_support::frame_file(h5, 0));
+  }
+  const auto expected = testing_support::datasets(files[0], "/");
+  ASSERT_EQ(expected.size(), 4u);  // id, mass, position, stress
+  for (const fs::path& file : files) {
+    EXPECT_EQ(testing_support::datasets(file, "/"), expected) << file;
+    EXPECT_EQ(testing_support::datasets(file, "/timeseries"),
+              testing_support::datasets(files[0], "/timeseries"));
+    for (const char* name : {"id", "position", "mass", "stress"})
+      EXPECT_EQ(chunking(file, name), std::make_pair(sim::io::kFrameBlockRows, true)) << file << " " << name;
+  }
+}
+
+// A value found bad in the last block, after the first blocks went into the file: the frame is
+// refused, no frame file or temporary is left, and the next frame takes its number and its rows.
+TEST_F(RunWriterTest, NaNInTheLastBlockRefusesTheFrameWithNothingPublished) {
+  const fs::path h5 = dir_ / "run.h5";
+  RunWriter w(h5, test_info());
+  w.append_timeseries(test_row(0));
+  Frame bad = many_particles(20);
+  bad.fields[2].data.back() = std::nan("");  // stress of the last row, the last field
+  std::size_t rows_made = 0;
+  sim::io::FrameSource source = sim::io::source_of(bad);
+  for (auto& field : source.fields)
+    field.fill = [&, inner = field.fill](std::size_t begin, std::size_t end, double* out) {
+      rows_made += end - begin;
+      inner(begin, end, out);
+    };
+  try {
+    w.write_frame(source, 8);
+    FAIL() << "NaN frame accepted";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'stress' is nan for particle id 0 (component 5)"),
+              std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.path(), h5);
+  }
+  EXPECT_EQ(rows_made, 3u * 20u) << "refused at the last block, not before";
+  EXPECT_TRUE(fs::is_empty(dir_ / "run.frames")) << "no frame file, no temporary";
+  EXPECT_EQ(w.frames(), 0u);
+  EXPECT_EQ(w.pending_rows().values.front().size(), 1u);
+
+  w.write_frame(test_frame(0));
+  w.close();
+  EXPECT_EQ(analysis::read_run_meta(h5.string()).frames.size(), 1u);
+  EXPECT_EQ(analysis::read_timeseries(h5.string()).columns.at("time").size(), 1u);
 }
