@@ -90,8 +90,12 @@ Hid H5FileWriter::dataset(hid_t obj, const std::string& name, hid_t file_type, h
   hsize_t maxdims[2] = {0, 0};
   Hid dcpl(make(make_checksummed_dcpl(rank, dims, maxdims), "chunked dataset properties"), H5Pclose);
   Hid space(make(H5Screate_simple(rank, dims, maxdims), "dataspace"), H5Sclose);
-  Hid ds(make(H5Dcreate2(obj, name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
-              "create " + where),
+  // No chunk cache: each chunk is written once, whole (write_rows by chunk-sized blocks), so a
+  // cache (1 MiB a dataset by default) would only hold finished chunks until the dataset closes.
+  Hid dapl(make(H5Pcreate(H5P_DATASET_ACCESS), "dataset access properties"), H5Pclose);
+  ok(H5Pset_chunk_cache(dapl, H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT),
+     "no chunk cache");
+  Hid ds(make(H5Dcreate2(obj, name.c_str(), file_type, space, H5P_DEFAULT, dcpl, dapl), "create " + where),
          H5Dclose);
   if (n > 0 && data) ok(H5Dwrite(ds, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + where);
   return ds;
