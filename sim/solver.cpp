@@ -599,7 +599,7 @@ Energies Solver<D>::energies() const {
   // Each particle's terms on the step's threads, then reproducible sums: the same bits whatever
   // the thread count or the spread over processes.
   const std::size_t n = p_.owned();
-  sum_terms_.resize(2 * n);
+  fit(sum_terms_, 2 * n);  // every term is written below
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i) {
     double* t = sum_terms_.data() + 2 * i;
@@ -624,7 +624,7 @@ Energies Solver<D>::energies() const {
 template <int D>
 Vec<D> Solver<D>::momentum() const {
   const std::size_t n = p_.owned();
-  sum_terms_.resize(D * n);
+  fit(sum_terms_, D * n);  // every term is written below
   for (std::size_t i = 0; i < n; ++i)
     Eigen::Map<Vec<D>>(sum_terms_.data() + D * i) = p_.mass[i] * synchronized_velocity(i);
   Vec<D> mom;

@@ -4,6 +4,7 @@
 // the copy was 167 B a particle, 13 % of a 2D run's heap); a Frame holds its values (tests, and a
 // process's block of a run spread over processes) and is read through source_of.
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -57,6 +58,7 @@ inline FrameSource source_of(const Frame& frame) {
                         }});
   return s;
 }
+FrameSource source_of(const Frame&&) = delete;  // the source would outlive the frame it reads
 
 /// One row of the run's time series; column names and order are fixed by the first row.
 using TimeSeriesRow = std::vector<std::pair<std::string, double>>;

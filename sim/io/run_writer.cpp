@@ -80,6 +80,7 @@ std::string shape_problem(const FrameSource& f) {
     if (!names.insert(field.name).second) return fmt::format("field '{}' given twice", field.name);
     if (field.components < 1)
       return fmt::format("field '{}' has {} components", field.name, field.components);
+    if (!field.fill) return fmt::format("field '{}' has nothing to fill its rows", field.name);
   }
   const auto pos = std::find_if(f.fields.begin(), f.fields.end(),
                                 [](const FieldSource& field) { return field.name == "position"; });

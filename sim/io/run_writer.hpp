@@ -63,10 +63,12 @@ class RunWriter {
   RunWriter& operator=(RunWriter&&) = delete;
 
   /// Writes RUN.frames/NNNNNN.h5 (NNNNNN = 0, 1, ... in call order) with the pending rows, then
-  /// the XDMF index. Each field is made and written `block_rows` rows at a time; its ids, names
-  /// and shape are checked before the file is begun and each block's values before they are
-  /// written, and a refused frame (OutputError) leaves nothing published, no temporary file behind
-  /// and the pending rows for the next frame.
+  /// the XDMF index. Each field is made and written `block_rows` rows at a time (a multiple of the
+  /// datasets' chunk rows, kFrameBlockRows, or each block rewrites the chunks it shares); its ids,
+  /// names and shape are checked before the file is begun and each block's values before it is
+  /// written (so a bad value on a full disk is reported as the disk's), and a refused frame
+  /// (OutputError) leaves nothing published, no temporary file behind and the pending rows for the
+  /// next frame. Every field must fill as many rows as `frame.id` has: the source is trusted.
   void write_frame(const FrameSource& frame, std::size_t block_rows = kFrameBlockRows);
   void write_frame(const Frame& frame);
 

@@ -455,6 +455,22 @@ TEST_F(RunWriterTest, FrameWrittenInBlocksEqualsOneWrittenAtOnce) {
 
 // A value found bad in the last block, after the first blocks went into the file: the frame is
 // refused, no frame file or temporary is left, and the next frame takes its number and its rows.
+TEST_F(RunWriterTest, AFieldWithNothingToFillItIsRefusedBeforeTheFileIsBegun) {
+  const fs::path h5 = dir_ / "run.h5";
+  RunWriter w(h5, test_info());
+  const Frame frame = many_particles(20);
+  sim::io::FrameSource source = sim::io::source_of(frame);
+  source.fields.back().fill = nullptr;
+  try {
+    w.write_frame(source);
+    FAIL() << "a field without its rows accepted";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has nothing to fill its rows"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_empty(dir_ / "run.frames")) << "no frame file, no temporary";
+  EXPECT_EQ(w.frames(), 0u);
+}
+
 TEST_F(RunWriterTest, NaNInTheLastBlockRefusesTheFrameWithNothingPublished) {
   const fs::path h5 = dir_ / "run.h5";
   RunWriter w(h5, test_info());
