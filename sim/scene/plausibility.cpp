@@ -21,12 +21,14 @@ namespace {
 // 80,000-particle runs, 1,191 B, and 22.3 MiB at 2,029 particles, so about 21 MB before any particle.
 constexpr double kBytesPerParticle2d = 1191;
 constexpr double kFixedBytes2d = 22.3 * 1048576 - 2029 * kBytesPerParticle2d;
-// 3D: measured for this check (/usr/bin/time -v, peak RSS, one thread, the 2D paper disc's physics)
-// on a sphere of radius 0.05 m at spacing 5 mm (4,224 particles) and 2.5 mm (33,552 particles):
-// 30,244 KiB and 116,948 KiB, so about 3,030 B a particle over 18 MB. A 3D particle has about four
-// times the 2D neighbours (4/3 pi (2 f)^3 against pi (2 f)^2 at f = 1.5), hence the larger pair list.
-constexpr double kBytesPerParticle3d = (116948.0 - 30244.0) * 1024 / (33552 - 4224);
-constexpr double kFixedBytes3d = 30244.0 * 1024 - 4224 * kBytesPerParticle3d;
+// 3D: measured for this check (/usr/bin/time, peak RSS, one thread, bench/peers/sphere.toml: the paper
+// disc's physics) at b5bd4d5 on a sphere of radius 0.05 m at spacing 5 mm (4,224 particles) and 2.5 mm
+// (33,552 particles), 3 us with a frame every 1 us: 31,736 KiB and 113,984 KiB, so about 2,870 B a
+// particle over 20 MB (3,030 B before the frames were streamed and the pair arrays' slack cut). A 3D
+// particle has about four times the 2D neighbours (4/3 pi (2 f)^3 against pi (2 f)^2 at f = 1.5),
+// hence the larger pair list.
+constexpr double kBytesPerParticle3d = (113984.0 - 31736.0) * 1024 / (33552 - 4224);
+constexpr double kFixedBytes3d = 31736.0 * 1024 - 4224 * kBytesPerParticle3d;
 
 // Plausible ranges for rock, for warnings only (a value outside is almost always a unit slip).
 // Densities: pumice about 1,000 (dry, porous) to ore minerals about 7,500 kg/m^3.
