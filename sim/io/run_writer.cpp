@@ -100,14 +100,21 @@ std::string rows_problem(const std::string& name, int components, const double* 
   return {};
 }
 
-}  // namespace
-
-std::string frame_problem(const Frame& f) {
+// A field of `f` that does not hold a row per id (its source would read past its end), or "".
+std::string length_problem(const Frame& f) {
   const std::size_t n = f.id.size();
   for (const FrameField& field : f.fields)
     if (field.components >= 1 && field.data.size() != n * static_cast<std::size_t>(field.components))
       return fmt::format("field '{}' has {} values, expected {} particles x {} components", field.name,
                          field.data.size(), n, field.components);
+  return {};
+}
+
+}  // namespace
+
+std::string frame_problem(const Frame& f) {
+  const std::size_t n = f.id.size();
+  if (std::string why = length_problem(f); !why.empty()) return why;
   if (std::string why = shape_problem(source_of(f)); !why.empty()) return why;
   for (const FrameField& field : f.fields)
     if (std::string why = rows_problem(field.name, field.components, field.data.data(), 0, n, f.id);
@@ -310,7 +317,8 @@ void RunWriter::write_frame(const FrameSource& frame, std::size_t block_rows) {
 
 void RunWriter::write_frame(const Frame& frame) {
   if (!impl_ || !impl_->open) throw OutputError({}, "write_frame on a closed RunWriter");
-  if (const std::string why = frame_problem(frame); !why.empty())
+  // The rest (names, ids, values) the source's write checks, once.
+  if (const std::string why = length_problem(frame); !why.empty())
     throw OutputError(impl_->h5_path, "frame refused: " + why);
   write_frame(source_of(frame));
 }

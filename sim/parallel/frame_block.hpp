@@ -2,6 +2,7 @@
 // A frame of a run spread over processes, as the processes write it together: process r of P takes
 // the particles with ids [r N / P, (r+1) N / P), in id order (the rows of the frame file it
 // writes), from whichever processes own them.
+#include <algorithm>
 #include <cstdint>
 #include <numeric>
 
@@ -21,13 +22,16 @@ inline FrameBlock frame_block(const Processes& processes, const io::FrameSource&
   // Every field of a particle in one record: one exchange for the frame.
   std::size_t width = 0;
   for (const auto& f : mine.fields) width += static_cast<std::size_t>(f.components);
-  std::vector<double> mine_values(mine.id.size() * width);
-  for (std::size_t i = 0; i < mine.id.size(); ++i) {
-    double* record = &mine_values[i * width];
-    for (const auto& f : mine.fields) {
-      f.fill(i, i + 1, record);
-      record += f.components;
-    }
+  const std::size_t owned = mine.id.size();
+  std::vector<double> mine_values(owned * width), field_values;
+  std::size_t at = 0;  // each field made whole (one call), then placed in the records
+  for (const auto& f : mine.fields) {
+    const auto c = static_cast<std::size_t>(f.components);
+    field_values.resize(owned * c);
+    f.fill(0, owned, field_values.data());
+    for (std::size_t i = 0; i < owned; ++i)
+      std::copy_n(&field_values[i * c], c, &mine_values[i * width + at]);
+    at += c;
   }
   const std::vector<std::int64_t> mine_ids(mine.id.begin(), mine.id.end());
   const Processes::IdBlock block = processes.block_by_id(mine_ids, mine_values, width, total);
