@@ -115,7 +115,7 @@ void Solver<D>::evaluate_forces() {
     p_.pressure[i] = m.pressure(p_.rho[i]);
     p_.sound_speed[i] = m.sound_speed(p_.rho[i]);
     p_.stress[i] = -p_.pressure[i] * Mat3::Identity();
-    if (elastic) p_.stress[i] += p_.S[i];
+    if (elastic) p_.stress[i] += Mat3(p_.S[i]);
   }
   StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0, reduce()};
   core_seconds_ += seconds_since(t0);
@@ -248,7 +248,8 @@ StepInfo Solver<D>::advance() {
   for (std::size_t i = 0; i < n; ++i)
     if (!p_.clamped[i]) p_.v[i] += kick * p_.a[i];
   // Strain rates with v_{n+1/2} on the pairs at x_n, then integrate density, stress, damage, x.
-  StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, dt, reduce()};
+  StepContext<D> ctx{p_,    pairs_, setup_.kernel, setup_.materials, setup_.dx,
+                     time_, dt,     reduce(),      &sum_terms_};
   integrate_seconds_ += seconds_since(t0);
   // The rates pass: the strain rates the scene chose, in one neighbour walk.
   compose([&](auto&... pair) { gather<D>(pairs_, p_, p_.owned(), pair...); }, std::tuple<>(),
@@ -277,7 +278,8 @@ StepInfo Solver<D>::advance() {
   if (halo_) halo_->update(p_, setup_.kernel.support());
   halo_seconds_ += seconds_since(t0);
   evaluate_forces();
-  StepContext<D> after{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, dt, reduce()};
+  StepContext<D> after{p_,    pairs_, setup_.kernel, setup_.materials, setup_.dx,
+                       time_, dt,     reduce(),      &sum_terms_};
   for (auto& t : terms_) t->after_step(after, dt);
   const auto check0 = std::chrono::steady_clock::now();
   check_health();
@@ -302,10 +304,20 @@ void Solver<D>::restore_last_good() {
 }
 
 namespace {
+// The restart data hold every tensor as its 9 entries (column-major), the 2D solver's
+// PlaneStrainTensor too: the same files as when it was a Mat3.
 template <class T>
 std::vector<double> flatten(const std::vector<T>& v) {
   if constexpr (std::is_same_v<T, double>) {
     return v;
+  } else if constexpr (std::is_same_v<T, PlaneStrainTensor>) {
+    std::vector<double> out;
+    out.reserve(v.size() * 9);
+    for (const T& e : v) {
+      const Mat3 a = e;
+      out.insert(out.end(), a.data(), a.data() + 9);
+    }
+    return out;
   } else {
     std::vector<double> out;
     out.reserve(v.size() * T::SizeAtCompileTime);
@@ -317,6 +329,16 @@ template <class T>
 void unflatten(const std::vector<double>& in, std::vector<T>& v) {
   if constexpr (std::is_same_v<T, double>) {
     v = in;
+  } else if constexpr (std::is_same_v<T, PlaneStrainTensor>) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Mat3 a = Eigen::Map<const Mat3>(&in[i * 9]);
+      if (!PlaneStrainTensor::is_plane_strain(a))
+        throw std::invalid_argument(fmt::format(
+            "particle {} of the saved state has an out-of-plane shear stress, which a 2D (plane strain) "
+            "run cannot carry",
+            i));
+      v[i] = a;
+    }
   } else {
     for (std::size_t i = 0; i < v.size(); ++i)
       std::copy_n(&in[i * T::SizeAtCompileTime], T::SizeAtCompileTime, v[i].data());
@@ -326,6 +348,8 @@ template <class T>
 constexpr std::size_t components() {
   if constexpr (std::is_same_v<T, double>)
     return 1;
+  else if constexpr (std::is_same_v<T, PlaneStrainTensor>)
+    return 9;
   else
     return T::SizeAtCompileTime;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/plane_strain_tensor.hpp"
 #include "sim/core/types.hpp"
 
 namespace sim {
@@ -30,7 +31,7 @@ struct Particles {
   std::vector<Mat3> stress;         ///< total stress carried (after damage), used by momentum
 
   // Optional: deviatoric stress ("elasticity"; advanced in place by its rate sweep).
-  std::vector<Mat3> S;
+  std::vector<StressTensor<D>> S;
   // Optional: kernel-gradient correction B_i, recomputed at every force evaluation ("corrected"
   // velocity gradient). The stress rate and the deviatoric part of the momentum sweep use it.
   std::vector<MatD<D>> gradient_correction;

@@ -97,7 +97,7 @@ class Elasticity final : public Term<D> {
   explicit Elasticity(bool corrected = true) : corrected_(corrected) {}
   std::string name() const override { return "elasticity"; }
   bool corrected() const { return corrected_; }
-  void allocate(Particles<D>& p) override { p.S.assign(p.size(), Mat3::Zero()); }
+  void allocate(Particles<D>& p) override { p.S.assign(p.size(), StressTensor<D>(Mat3::Zero())); }
   void prepare(StepContext<D>& c) override {
     if (!corrected_) return;
     auto& p = c.p;

@@ -35,7 +35,7 @@ std::vector<std::byte> owned_state(const sim::Particles<D>& p) {
   return out;
 }
 constexpr std::size_t kRecord2 =
-    sizeof(std::int64_t) + 2 * sizeof(sim::Vec<2>) + 2 * sizeof(double) + sizeof(sim::Mat3);
+    sizeof(std::int64_t) + 2 * sizeof(sim::Vec<2>) + 2 * sizeof(double) + sizeof(sim::StressTensor<2>);
 
 /// The gathered records sorted by id, as one byte string.
 std::vector<std::byte> by_id(const std::vector<std::byte>& records, std::size_t record) {

@@ -74,7 +74,8 @@ TEST(AffineVelocity, PureSpinGivesNoStrainRate) {
   const double G = scene.materials[0].shear_modulus;
   double worst_stress = 0, worst_drho = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    worst_stress = std::max(worst_stress, p.S[i].norm() / dt / (2 * G * w));  // relative to a shear at rate w
+    worst_stress =
+        std::max(worst_stress, sim::Mat3(p.S[i]).norm() / dt / (2 * G * w));  // relative to a shear at rate w
     if (interior(p.x[i])) worst_drho = std::max(worst_drho, std::abs(p.drho[i]) / (p.rho[i] * w));
   }
   std::printf("pure spin: worst |dS/dt| / (2 G w) %.2e, interior |drho| / (rho w) %.2e\n", worst_stress,

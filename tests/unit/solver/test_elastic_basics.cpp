@@ -14,7 +14,7 @@ using namespace testing_support;
 
 double max_stress(const sim::Particles<2>& p) {
   double m = 0;
-  for (const auto& s : p.stress) m = std::max(m, s.cwiseAbs().maxCoeff());
+  for (const auto& s : p.stress) m = std::max(m, sim::Mat3(s).cwiseAbs().maxCoeff());
   return m;
 }
 
@@ -52,7 +52,7 @@ double rotation_stress(const std::string& gradient, double& centrifugal) {
   while (solver->time() < 0.5 / omega) solver->step();  // half a radian
   centrifugal = 2300 * omega * omega * R * R;
   double smax = 0;
-  for (const auto& s : solver->particles().S) smax = std::max(smax, s.norm());
+  for (const auto& s : solver->particles().S) smax = std::max(smax, sim::Mat3(s).norm());
   return smax;
 }
 

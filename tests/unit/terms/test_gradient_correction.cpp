@@ -26,7 +26,8 @@ double worst_stress_rate_error(const std::string& gradient) {
   const double G = 2.67e9;
   double worst = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    worst = std::max(worst, (p.S[i].topLeftCorner<2, 2>() / dt - 2 * G * A).norm() / (2 * G * A.norm()));
+    worst = std::max(worst,
+                     (sim::Mat3(p.S[i]).topLeftCorner<2, 2>() / dt - 2 * G * A).norm() / (2 * G * A.norm()));
   return worst;
 }
 

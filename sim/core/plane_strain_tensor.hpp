@@ -1,0 +1,53 @@
+#pragma once
+// A 3x3 tensor of plane strain's form, as the 2D solver carries S and the stress: an in-plane
+// block and the zz entry, every out-of-plane shear zero. It stores those 5 numbers: 40 B instead
+// of a Mat3's 72 B for S, its last-good copy and the carried stress, 96 B a particle in all
+// (docs/performance-notes.md, 2026-12-18 sixth). The in-plane block is kept whole, not as its
+// symmetric part: the stress rate rounds S_xy and S_yx apart (terms/elasticity.hpp). It is read
+// and written as a Mat3, entry for entry, with +0 out of plane, which is what a plane-strain run
+// carried in a Mat3 (an out-of-plane rate is w S_xz = +-0, and +0 + -0 = +0): so every result is
+// the same bits as with a Mat3. A Mat3 with out-of-plane shear cannot be stored (checked in debug
+// builds; a restart file is checked on reading, sim/solver.cpp).
+#include <cassert>
+#include <type_traits>
+
+#include "sim/core/types.hpp"
+
+namespace sim {
+
+struct PlaneStrainTensor {
+  double xx = 0, yx = 0, xy = 0, yy = 0, zz = 0;
+
+  PlaneStrainTensor() = default;
+  /// From a Mat3 or any 3x3 Eigen expression (evaluated once), as a Mat3 would be assigned it.
+  template <class Derived>
+  PlaneStrainTensor(const Eigen::MatrixBase<Derived>& m) {  // NOLINT(google-explicit-constructor)
+    const Mat3 a = m;
+    assert(is_plane_strain(a));
+    xx = a(0, 0), yx = a(1, 0), xy = a(0, 1), yy = a(1, 1), zz = a(2, 2);
+  }
+  operator Mat3() const { return full(); }  // NOLINT(google-explicit-constructor)
+  Mat3 full() const {
+    Mat3 a;
+    a << xx, xy, 0.0, yx, yy, 0.0, 0.0, 0.0, zz;
+    return a;
+  }
+  /// Entry for entry, as Mat3's +=.
+  PlaneStrainTensor& operator+=(const PlaneStrainTensor& o) {
+    xx += o.xx, yx += o.yx, xy += o.xy, yy += o.yy, zz += o.zz;
+    return *this;
+  }
+  bool operator==(const PlaneStrainTensor&) const = default;
+  bool allFinite() const { return full().allFinite(); }
+
+  /// Whether a Mat3 has the form (out-of-plane shear zero, of either sign).
+  static bool is_plane_strain(const Mat3& a) {
+    return a(0, 2) == 0 && a(1, 2) == 0 && a(2, 0) == 0 && a(2, 1) == 0;
+  }
+};
+
+/// The type the particles store S and the stress in: the plane-strain form in 2D, a Mat3 in 3D.
+template <int D>
+using StressTensor = std::conditional_t<D == 2, PlaneStrainTensor, Mat3>;
+
+}  // namespace sim
