@@ -52,7 +52,7 @@ struct NeighborList {
   }
   /// Calls f(j, k, dx) for the pairs of row i only (each pair once: for per-pair values).
   template <class F>
-  void for_each_row_pair(std::size_t i, F&& f) const {
+  [[gnu::always_inline]] void for_each_row_pair(std::size_t i, F&& f) const {
     on_box([&](auto periodic) { rows<decltype(periodic)::value>(i, f); });
   }
   /// Record the positions and box the pairs are for (every search calls this). The list reads
@@ -101,7 +101,7 @@ struct NeighborList {
     for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) f(view(j[k], k));
   }
   template <bool Periodic, class F>
-  void rows(std::size_t i, F& f) const {
+  [[gnu::always_inline]] void rows(std::size_t i, F& f) const {
     assert(x_ && "NeighborList read before a search attached its positions");
     const Vec<D> xi = x_[i];
     for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) f(j[k], k, separation<Periodic>(xi, j[k]));

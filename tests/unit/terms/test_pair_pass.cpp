@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/build.hpp"
+#include "sim/core/thread_tuner.hpp"
 #include "sim/scene/scene_toml.hpp"
 #include "sim/terms/artificial_stress.hpp"
 #include "sim/terms/artificial_viscosity.hpp"
@@ -43,7 +44,7 @@ TEST(PairPass, FusedForcesEqualOneWalkPerTermBitForBit) {
   sim::ArtificialStress<2> stress(d.scene.artificial_stress);
   sim::MomentumPair<2> momentum{s.data()};
 
-  viscosity.prepare(ctx);  // Pi_ij of every pair
+  viscosity.prepare(ctx);
   auto viscous = viscosity.pair(ctx);
   auto tensile = stress.pair(ctx);
   sim::gather<2>(pairs, p, n, momentum, viscous, tensile);
@@ -67,6 +68,47 @@ TEST(PairPass, FusedForcesEqualOneWalkPerTermBitForBit) {
     scale += p.mass[i] * fused[i].norm();
   }
   EXPECT_LT(total.norm(), 1e-12 * scale);
+}
+
+// Viscosity forms each Pi_ij once, at the pair's lower index, and finds it again in a short ring
+// from the other side (terms/artificial_viscosity.hpp): every visit must see the bits of Monaghan's
+// formula formed right there, on one thread and on two (where the second thread forms the rows
+// before its own that it reaches back to).
+TEST(PairPass, ViscosityFromItsRingEqualsPiFormedAtEveryVisit) {
+  DiscInImpact d;
+  sim::Particles<2> p = d.solver->particles();
+  const auto& pairs = d.solver->pairs();
+  const std::size_t n = p.size();
+  ASSERT_GE(n, sim::kMinParallelParticles);
+  const auto& cfg = d.scene.viscosity;
+  const double h = d.solver->setup().kernel.h;
+  std::vector<sim::Vec<2>> want(n, sim::Vec<2>::Zero());
+  std::size_t approaching = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    pairs.for_each_neighbor(i, [&](const sim::PairView<2>& q) {
+      const double vr = (p.v[i] - p.v[q.j]).dot(q.dx);
+      double pi = 0;
+      if (vr < 0) {
+        const double r = std::sqrt(q.dx.squaredNorm());
+        const double mu = h * vr / (r * r + cfg.eta * cfg.eta * h * h);
+        pi = (-cfg.alpha * (0.5 * (p.sound_speed[i] + p.sound_speed[q.j])) * mu + cfg.beta * mu * mu) /
+             (0.5 * (p.rho[i] + p.rho[q.j]));
+        ++approaching;
+      }
+      want[i] -= p.mass[q.j] * pi * q.grad_w;
+    });
+  EXPECT_GT(approaching, n);
+  sim::StepContext<2> ctx{p, pairs, d.solver->setup().kernel, d.solver->setup().materials, d.scene.spacing,
+                          0, 0};
+  for (int threads : {1, 2}) {
+    const sim::ScopedThreads scoped(threads);
+    sim::ArtificialViscosity<2> viscosity(cfg, d.scene.time.cfl);
+    viscosity.prepare(ctx);
+    for (auto& a : p.a) a.setZero();
+    sim::gather<2>(pairs, p, n, viscosity.pair(ctx));
+    for (std::size_t i = 0; i < n; ++i)
+      ASSERT_EQ(p.a[i], want[i]) << "particle " << i << ", threads " << threads;
+  }
 }
 
 TEST(PairPass, FusedRatesEqualOneWalkPerTermBitForBit) {
