@@ -117,7 +117,7 @@ void Solver<D>::evaluate_forces() {
     p_.stress[i] = -p_.pressure[i] * Mat3::Identity();
     if (elastic) p_.stress[i] += Mat3(p_.S[i]);
   }
-  StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0, reduce()};
+  StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0, reduce(), &sum_terms_};
   core_seconds_ += seconds_since(t0);
   for (std::size_t q = 0; q < terms_.size(); ++q) {
     terms_[q]->prepare(ctx);

@@ -89,13 +89,14 @@ class Damage final : public Term<D> {
     rate_max_ = rate_max;
     // Volume-weighted mean damage of this state, for the time series (reproducible sums: the same answer
     // on any thread or process count). Derived here, so a rollback or a restart needs nothing kept.
-    volume_.resize(2 * p.owned());  // V_i and V_i D_i, interleaved
+    auto& volumes = c.sum_scratch();
+    fit(volumes, 2 * p.owned());  // V_i and V_i D_i, interleaved
     for (std::size_t i = 0; i < p.owned(); ++i) {
-      volume_[2 * i] = p.mass[i] / p.rho[i];
-      volume_[2 * i + 1] = volume_[2 * i] * p.damage[i];
+      volumes[2 * i] = p.mass[i] / p.rho[i];
+      volumes[2 * i + 1] = volumes[2 * i] * p.damage[i];
     }
-    const double volume = reproducible_sum(volume_.data(), p.owned(), 2, c.reduce);
-    const double damaged = reproducible_sum(volume_.data() + 1, p.owned(), 2, c.reduce);
+    const double volume = reproducible_sum(volumes.data(), p.owned(), 2, c.reduce);
+    const double damaged = reproducible_sum(volumes.data() + 1, p.owned(), 2, c.reduce);
     mean_damage_ = volume > 0 ? damaged / volume : 0;
     ++this->sweeps;
   }
@@ -140,7 +141,6 @@ class Damage final : public Term<D> {
   FlawSet flaws_;
   std::vector<double> initial_;
   double rate_max_ = 0, mean_damage_ = 0;
-  std::vector<double> volume_;  ///< V and V D of the owned particles (scratch of the mean damage)
 };
 
 }  // namespace sim

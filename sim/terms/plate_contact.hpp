@@ -34,19 +34,21 @@ class PlateContact final : public Term<D> {
   void finish(StepContext<D>& c) override {
     auto& p = c.p;
     const std::size_t n = p.size();
-    force_.assign(n, 0.0);
-    power_.assign(n, 0.0);
+    // Each particle's normal force and power, interleaved; the sums below run over them.
+    auto& fp = c.sum_scratch();
+    fit(fp, 2 * n);
+    double* force = fp.data();
+    double* power = fp.data() + 1;
     auto& previous = p.plate_force;  // the force at the start of the step, x_n
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
     for (std::size_t i = 0; i < n; ++i) {
-      const double d = (p.x[i] - point_).dot(normal_);
-      const double overlap = r0_ - d;
-      if (overlap <= 0 || p.clamped[i]) {
-        power_[i] = 0.5 * previous[i].dot(p.v[i]);  // leaving contact during the step
+      const double fn = normal_force(p, i);
+      if (fn == 0) {
+        force[2 * i] = 0.0;
+        power[2 * i] = 0.5 * previous[i].dot(p.v[i]);  // leaving contact during the step
         previous[i].setZero();
         continue;
       }
-      const double fn = k_ * overlap;
       Vec<D> f = fn * normal_;
       if (friction_ > 0) {
         const Vec<D> vt = p.v[i] - p.v[i].dot(normal_) * normal_;
@@ -56,18 +58,18 @@ class PlateContact final : public Term<D> {
         f -= friction_ * fn * vt / std::max(vt.norm(), v_reg);
       }
       p.a[i] += f / p.mass[i];
-      force_[i] = fn;
+      force[2 * i] = fn;
       // Work over the step just taken, x_n -> x_{n+1} = x_n + dt v_{n+1/2}, by the mean of the
       // forces at both ends: exact for the linear spring, so an elastic bounce returns W = 0.
       // (F(x_{n+1}) . v_{n+1/2} alone overcounts by k |dx|^2 every step.)
-      power_[i] = 0.5 * (previous[i] + f).dot(p.v[i]);
+      power[2 * i] = 0.5 * (previous[i] + f).dot(p.v[i]);
       previous[i] = f;
     }
     for (std::size_t i = 0; i < p.owned(); ++i)
-      if (force_[i] > 0) totals_.max_overlap = std::max(totals_.max_overlap, force_[i] / k_);
+      if (force[2 * i] > 0) totals_.max_overlap = std::max(totals_.max_overlap, force[2 * i] / k_);
     // The same totals on any thread or process count.
-    total_force_ = reproducible_sum(force_.data(), p.owned(), 1, c.reduce);
-    total_power_ = reproducible_sum(power_.data(), p.owned(), 1, c.reduce);
+    total_force_ = reproducible_sum(force, p.owned(), 2, c.reduce);
+    total_power_ = reproducible_sum(power, p.owned(), 2, c.reduce);
     totals_.max_overlap = c.reduce.max(totals_.max_overlap);
     if (total_force_ > 0 && !totals_.first_contact) totals_.first_contact = c.time;
     min_mass_ = std::numeric_limits<double>::infinity();  // none held: no bound from here
@@ -104,13 +106,16 @@ class PlateContact final : public Term<D> {
   std::optional<HealthIssue> health(const StepContext<D>& c, const HealthConfig& h) const override {
     const double bound = h.penetration * c.dx;
     std::size_t worst = 0;
-    for (std::size_t i = 0; i < c.p.owned(); ++i)  // ghosts are their owners' to check
-      if (force_[i] > force_[worst]) worst = i;
-    if (force_.empty() || !(force_[worst] / k_ > bound)) return std::nullopt;
+    double most = 0;
+    for (std::size_t i = 0; i < c.p.owned(); ++i) {  // ghosts are their owners' to check
+      const double fn = normal_force(c.p, i);
+      if (fn > most) worst = i, most = fn;
+    }
+    if (!(most / k_ > bound)) return std::nullopt;
     const double vn = -c.p.v[worst].dot(normal_);
     return HealthIssue{
         "penetration", worst,
-        fmt::format("plate overlap {:.3g} dx (bound health.penetration = {} dx)", force_[worst] / k_ / c.dx,
+        fmt::format("plate overlap {:.3g} dx (bound health.penetration = {} dx)", most / k_ / c.dx,
                     h.penetration),
         fmt::format(
             "the penalty spring is too soft for the approach speed ({:.4g} m/s into the plate now): a "
@@ -119,6 +124,12 @@ class PlateContact final : public Term<D> {
             vn)};
   }
   std::optional<double> first_contact() const { return totals_.first_contact; }
+  /// The spring's normal force on particle i at its position now (0 out of contact or clamped):
+  /// the force of the last evaluation, as the particles have not moved since.
+  double normal_force(const Particles<D>& p, std::size_t i) const {
+    const double overlap = r0_ - (p.x[i] - point_).dot(normal_);
+    return overlap <= 0 || p.clamped[i] ? 0.0 : k_ * overlap;
+  }
   double max_overlap() const { return totals_.max_overlap; }
   double work() const {
     return totals_.work;
@@ -127,7 +138,6 @@ class PlateContact final : public Term<D> {
  private:
   Vec<D> point_ = Vec<D>::Zero(), normal_ = Vec<D>::Zero();
   double friction_, k_, r0_;
-  std::vector<double> force_, power_;
   double total_force_ = 0, total_power_ = 0, min_mass_ = 0;
   /// What accumulates over the run (not derivable from the state): restart data and rollback.
   struct Totals {

@@ -8,16 +8,17 @@
 //               the pass, as elasticity does with S, so no rate array is kept for it)
 //   update()    integrate each term's own state by dt (damage); density and x by the core
 //   then at x_{n+1}: neighbour search, EOS, stress = -p I + S (core), and the forces:
-//   prepare()   per-particle and per-pair state (damage on stress, the gradient correction's own
-//               walk, the viscous Pi_ij of each pair, artificial stress tensor)
+//   prepare()   per-particle state (damage on stress, the gradient correction's own walk,
+//               artificial stress tensor)
 //   forces pass one neighbour walk adding every force term to the acceleration (momentum,
-//               viscosity, artificial stress)
+//               viscosity, its Pi_ij formed once a pair in the walk, artificial stress)
 //   finish()    per-particle forces and rates (damage growth, plate contact)
 // The two passes are composed by the solver from the pair functions of the terms the scene chose
 // (terms/pair_pass.hpp); the phases here are one virtual call per phase, never per particle. A term
 // not in the scene is never constructed, so its arrays are never allocated and it joins no pass.
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,13 @@ struct StepContext {
   double dt = 0;    ///< step being taken (0 during set-up)
   /// Sums over particles run over the owned ones [0, p.owned()) and are combined through this.
   const Reduction& reduce = Reduction::alone();
+  /// Scratch for the terms of reproducible sums, shared by every phase that sums in turn (the
+  /// solver's own sums too): sized with fit(), every element written before it is read.
+  std::vector<double>* sums = nullptr;
+  std::vector<double>& sum_scratch() const {
+    if (!sums) throw std::logic_error("StepContext without sum scratch");
+    return *sums;
+  }
 };
 
 /// A failed health check found by a term (see Solver::check_health): which check, which particle
