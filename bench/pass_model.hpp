@@ -1,5 +1,5 @@
 #pragma once
-// The work of the step's four neighbour passes with all of the paper's physics on (2D and 3D), for
+// The work of the step's three neighbour passes with all of the paper's physics on (2D and 3D), for
 // the roofline of docs/performance.md: floating-point operations and compulsory bytes per step.
 //
 // Flops are counted by hand from the pair functions (sim/terms/*.hpp); an add, multiply, divide,
@@ -67,18 +67,18 @@ std::vector<PassWork> pass_work(const sim::Solver<D>& solver) {
   // The neighbour list a full walk reads: row j, W, dW/dr / r (4 + 8 + 8 B a pair), the transpose's
   // lower_i and lower_pair (4 + 4 B a pair), both offset arrays (8 B a particle).
   const double walk_bytes = 28 * rows + 8 * n;
-  const double vec = 8 * D, matd = 8 * D * D, mat3 = 72, scalar = 8;  // bytes of a vector, D x D, 3x3, double
+  // Bytes of a vector, a D x D matrix, the stored S (sim::StressTensor: 5 numbers in 2D) and a double.
+  const double vec = 8 * D, matd = 8 * D * D, stress = double(sizeof(sim::StressTensor<D>)), scalar = 8;
   return {
       // reads x, m, rho; writes B
       {"elasticity", visits * C::b_visit + n * C::b_particle, walk_bytes + n * (vec + 2 * scalar + matd)},
-      // reads the row j, x, v, rho, c; writes Pi (8 B a pair)
-      {"artificial_viscosity", rows * C::pi_pair, rows * (4 + 8) + 4 * n + n * (2 * vec + 2 * scalar)},
-      // reads Pi (8 B a pair), x, m, s, R; writes a
-      {"forces pass", visits * C::forces_visit,
-       walk_bytes + 8 * rows + n * (vec + scalar + matd + matd + vec)},
+      // Pi_ij formed once a pair in the pass (a block of rows just before the block is walked, the
+      // values kept in a ring that stays in cache); reads x, m, s, R and, for Pi, v, rho, c; writes a
+      {"forces pass", visits * C::forces_visit + rows * C::pi_pair,
+       walk_bytes + n * (vec + scalar + matd + matd + vec) + n * (vec + 2 * scalar)},
       // reads x, v, m, rho, B, S; writes drho, S
       {"rates pass", visits * C::rates_visit + n * C::rates_particle,
-       walk_bytes + n * (2 * vec + 2 * scalar + matd + 2 * mat3 + scalar)},
+       walk_bytes + n * (2 * vec + 2 * scalar + matd + 2 * stress + scalar)},
   };
 }
 

@@ -207,9 +207,9 @@ def machine_table:
 
 # The 1-thread bench entries' neighbour passes (bench/pass_model.hpp: the counters flops:<part> and
 # bytes:<part>, per step), each timed as its share of the step's CPU time.
-def pass_parts: ["elasticity", "artificial_viscosity", "forces pass", "rates pass"];
-def pass_label: {"elasticity": "moment matrix B_i (elasticity)", "artificial_viscosity": "Pi_ij row pass (viscosity)",
-                 "forces pass": "forces pass", "rates pass": "rates pass"}[.];
+def pass_parts: ["elasticity", "forces pass", "rates pass"];
+def pass_label: {"elasticity": "moment matrix B_i (elasticity)", "forces pass": "forces pass (Pi_ij formed in it)",
+                 "rates pass": "rates pass"}[.];
 def sphere_entries:  # the 3D peer sphere's
   [$bench[0].benchmarks[]
    | select(.run_type == "iteration" or .aggregate_name == "median")

@@ -243,8 +243,8 @@ $(section machine_table)
 
 Each neighbour pass's floating-point operations are counted by hand from its pair functions and
 its bytes are the compulsory traffic (every array it touches streamed once; the neighbours'
-particle data then comes from cache): bench/pass_model.hpp says how each is counted (the Pi_ij
-pass as if every pair approached: an upper bound, since receding pairs stop after one test). The
+particle data then comes from cache): bench/pass_model.hpp says how each is counted (the forces
+pass's Pi_ij as if every pair approached: an upper bound, since receding pairs stop after one test). The
 3D rows are the solver bench's \`BM_SphereStep\`: 10 steps of the peer bench's sandstone sphere
 (bench/peers/sphere.toml, about 20,000 particles, all of the paper's physics) from 20 steps in. A pass's
 time is its share of the 1-thread step (the solver's accounting) times the step's **CPU time**,

@@ -330,15 +330,7 @@ void unflatten(const std::vector<double>& in, std::vector<T>& v) {
   if constexpr (std::is_same_v<T, double>) {
     v = in;
   } else if constexpr (std::is_same_v<T, PlaneStrainTensor>) {
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const Mat3 a = Eigen::Map<const Mat3>(&in[i * 9]);
-      if (!PlaneStrainTensor::is_plane_strain(a))
-        throw std::invalid_argument(fmt::format(
-            "particle {} of the saved state has an out-of-plane shear stress, which a 2D (plane strain) "
-            "run cannot carry",
-            i));
-      v[i] = a;
-    }
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = Mat3(Eigen::Map<const Mat3>(&in[i * 9]));
   } else {
     for (std::size_t i = 0; i < v.size(); ++i)
       std::copy_n(&in[i * T::SizeAtCompileTime], T::SizeAtCompileTime, v[i].data());
@@ -402,6 +394,14 @@ void Solver<D>::load_state(const io::RestartState& s) {
       throw std::invalid_argument(
           fmt::format("field {} has {} values, the scene needs {}", name, got, expected));
     if (!expected) return;
+    if constexpr (std::is_same_v<T, PlaneStrainTensor>) {  // every process reads the whole set: all refuse
+      for (std::size_t k = 0; k < expected / 9; ++k)
+        if (!PlaneStrainTensor::is_plane_strain(Eigen::Map<const Mat3>(&it->second[k * 9])))
+          throw std::invalid_argument(fmt::format(
+              "field {}: entry {} of the saved state has an out-of-plane shear stress, which a 2D "
+              "(plane strain) run cannot carry",
+              name, k));
+    }
     if (halo_) {
       v.resize(owned);
       unflatten(Halo<D>::pick_by_id(std::vector<std::int64_t>(p_.id.begin(), p_.id.begin() + owned),

@@ -176,8 +176,9 @@ class Solver {
   ThreadTuner tuner_;
   NeighborList<D> pairs_;
   std::vector<MatD<D>> scaled_stress_;  ///< sigma_i B_i^T / rho_i^2 of the momentum sweep (scratch)
-  /// The per-particle terms of energies() (kinetic, elastic) and momentum() (m v), interleaved, for
-  /// their reproducible sums: one scratch for both (they never overlap).
+  /// The per-particle terms of reproducible sums, interleaved: energies() (kinetic, elastic),
+  /// momentum() (m v) and the terms' (StepContext::sums: damage's volumes, the plate's forces and
+  /// powers). One scratch for all: they never overlap.
   mutable std::vector<double> sum_terms_;
   // Every change of state goes through evaluate_forces() or the non-const particles(), which count
   // it here; energies() is recomputed only for a state it has not seen.

@@ -1,13 +1,15 @@
 #pragma once
-// A 3x3 tensor of plane strain's form, as the 2D solver carries S and the stress: an in-plane
-// block and the zz entry, every out-of-plane shear zero. It stores those 5 numbers: 40 B instead
-// of a Mat3's 72 B for S, its last-good copy and the carried stress, 96 B a particle in all
-// (docs/performance-notes.md, 2026-12-18 sixth). The in-plane block is kept whole, not as its
-// symmetric part: the stress rate rounds S_xy and S_yx apart (terms/elasticity.hpp). It is read
-// and written as a Mat3, entry for entry, with +0 out of plane, which is what a plane-strain run
-// carried in a Mat3 (an out-of-plane rate is w S_xz = +-0, and +0 + -0 = +0): so every result is
-// the same bits as with a Mat3. A Mat3 with out-of-plane shear cannot be stored (checked in debug
-// builds; a restart file is checked on reading, sim/solver.cpp).
+// A 3x3 tensor of plane strain's form, as the 2D solver carries S: an in-plane block and the zz
+// entry, every out-of-plane shear zero. It stores those 5 numbers: 40 B instead of a Mat3's 72 B
+// for S and for its last-good copy, 64 B a particle in all (docs/performance-notes.md, "Session
+// of 2026-12-18 (sixth)"). The in-plane block is kept whole, not as its symmetric part: the stress
+// rate rounds S_xy and S_yx apart (terms/elasticity.hpp). It is read and written as a Mat3, entry
+// for entry, with +0 out of plane, which is what a plane-strain run carried in a Mat3 (a finite
+// out-of-plane rate is w S_xz = +-0, and +0 + -0 = +0): so every result is the same bits as with
+// a Mat3. A Mat3 with out-of-plane shear cannot be stored (checked in debug builds, where a
+// non-finite one passes to the solver's health check; a restart file is checked on reading,
+// sim/solver.cpp). The carried stress stays a Mat3: converting it in every per-particle loop that
+// reads it cost 4 % of a step.
 #include <cassert>
 #include <type_traits>
 
@@ -23,7 +25,7 @@ struct PlaneStrainTensor {
   template <class Derived>
   PlaneStrainTensor(const Eigen::MatrixBase<Derived>& m) {  // NOLINT(google-explicit-constructor)
     const Mat3 a = m;
-    assert(is_plane_strain(a));
+    assert(is_plane_strain(a) || !a.allFinite());
     xx = a(0, 0), yx = a(1, 0), xy = a(0, 1), yy = a(1, 1), zz = a(2, 2);
   }
   operator Mat3() const { return full(); }  // NOLINT(google-explicit-constructor)

@@ -21,26 +21,42 @@ class ArtificialViscosity final : public Term<D> {
   std::string name() const override { return "artificial_viscosity"; }
   /// Pi_ij = Pi_ji (the same numbers in either order), so it is formed once per pair: in the
   /// forces pass, for a block of rows just before the block's neighbours are walked, into a ring
-  /// of the last pairs the thread formed, where the visit from j > i finds it again. j's lower
-  /// neighbours are near it in the particle order, so the ring is short. A thread first forms the
-  /// rows before its own that its particles reach back to. So no array of one Pi_ij a pair (106 B
-  /// a particle in 2D, docs/performance-notes.md, 2026-12-18 sixth), and no pass of its own.
-  /// With ghosts (a run over processes) the rows are in id order, not the walk's: there every
-  /// Pi_ij is formed before the pass, into one array by pair.
+  /// of the last pairs the thread formed, where the visit from j > i finds it again. A thread
+  /// first forms the rows before its own that its particles reach back to. So no array of one
+  /// Pi_ij a pair (106 B a particle in 2D, docs/performance-notes.md, "Session of 2026-12-18
+  /// (sixth)"), and no pass of its own. The ring is short where a particle's lower neighbours are
+  /// near it in the particle order, as in a body binned cell by cell. Where they are not (a
+  /// periodic axis, bodies far apart in the order coming into contact), or with ghosts (a run over
+  /// processes, whose rows are in id order, not the walk's), every Pi_ij is formed before the pass
+  /// into one array by pair, as the ring would otherwise grow to as much on every thread.
   void prepare(StepContext<D>& c) override {
+    const auto& nl = c.pairs;
+    const std::size_t n = nl.particles();
     rings_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     mu_max_of_thread_.assign(rings_.size(), 0.0);
     mu_max_before_ = 0;
     by_pair_.clear();
-    if (c.p.ghosts == 0) return;
-    Pair former = pair(c);
-    former.pairs = &c.pairs;
-    fit(by_pair_, c.pairs.j.size());
-    former.ring = by_pair_.data();
-    former.mask = ~std::uint32_t{0};
-    former.before_rows(c.p, 0, c.p.size());  // the ghosts' rows too: pairs of two ghosts are elsewhere owned
-    mu_max_before_ = former.mu_max;
+    std::size_t span = 0;  // pairs from a particle's first lower neighbour's row to its own row's end
+#pragma omp parallel for schedule(static) reduction(max : span) if (n >= kMinParallelParticles)
+    for (std::size_t j = 0; j < n; ++j)
+      if (nl.lower_offset[j] != nl.lower_offset[j + 1])
+        span = std::max<std::size_t>(span, nl.offset[j + 1] - nl.offset[nl.lower_i[nl.lower_offset[j]]]);
+    if (c.p.ghosts == 0 && span <= nl.j.size() / kShortRing) return;
+    fit(by_pair_, nl.j.size());
+    double mu_max = 0;
+#pragma omp parallel if (n >= kMinParallelParticles) reduction(max : mu_max)
+    {
+      Pair former = make_pair(c);
+      former.pairs = &nl, former.ring = by_pair_.data(), former.mask = ~std::uint32_t{0};
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)  // the ghosts' rows too: a pair of two ghosts is owned elsewhere
+        former.before_rows(c.p, i, i + 1);
+      mu_max = former.mu_max;
+    }
+    mu_max_before_ = mu_max;
   }
+  /// Whether the last prepare() formed every Pi_ij before the pass (no ring).
+  bool formed_before_pass() const { return !by_pair_.empty(); }
   /// The pair function of the forces pass (terms/pair_pass.hpp); each thread walks with a copy.
   struct Pair {
     double h, eta2h2, alpha, beta;
@@ -61,17 +77,18 @@ class ArtificialViscosity final : public Term<D> {
         ring = term->by_pair_.data(), mask = ~std::uint32_t{0}, formed = true;
         return;
       }
-      // While block [b, e) is walked the ring holds the pairs of the rows up to e - 1: enough
-      // back to the first row any particle of the block has a lower neighbour in.
+      // While block [b, e) is walked the ring holds the pairs of the rows up to e - 1: the
+      // block's own rows, and back to the first row any particle of the block has a lower
+      // neighbour in.
       std::size_t reach = first, held = 1;
       for (std::size_t b = first; b < last; b += kRowBlock) {
         const std::size_t e = std::min(last, b + kRowBlock);
-        for (std::size_t j = b; j < e; ++j) {
-          if (nl.lower_offset[j] == nl.lower_offset[j + 1]) continue;
-          const std::size_t lowest = nl.lower_i[nl.lower_offset[j]];  // ascending: the first
-          reach = std::min(reach, lowest);
-          held = std::max<std::size_t>(held, nl.offset[e] - nl.offset[lowest]);
-        }
+        std::size_t from = b;
+        for (std::size_t j = b; j < e; ++j)
+          if (nl.lower_offset[j] != nl.lower_offset[j + 1])
+            from = std::min<std::size_t>(from, nl.lower_i[nl.lower_offset[j]]);  // ascending: the first
+        reach = std::min(reach, from);
+        held = std::max<std::size_t>(held, nl.offset[e] - nl.offset[from]);
       }
       auto& r = term->rings_.at(static_cast<std::size_t>(thread));
       r.resize(std::bit_ceil(held));
@@ -114,8 +131,7 @@ class ArtificialViscosity final : public Term<D> {
   };
   Pair pair(StepContext<D>& c) {
     ++this->sweeps;
-    const double h = c.kernel.h;
-    return {h, cfg_.eta * cfg_.eta * h * h, cfg_.alpha, cfg_.beta, this};
+    return make_pair(c);
   }
   /// Monaghan's viscous Courant condition: dt <= C h / (c + 0.6 (alpha c + beta mu_max)).
   TimeStepLimit time_step(const StepContext<D>& c) const override {
@@ -128,6 +144,14 @@ class ArtificialViscosity final : public Term<D> {
   }
 
  private:
+  /// The ring is used while a particle's lower neighbours reach back at most this fraction of the
+  /// pairs (on a body binned cell by cell, a few cell rows: 1/26 of the pairs for the 80,000-
+  /// particle disc, 1/4 for the 2,029-particle one).
+  static constexpr std::size_t kShortRing = 2;
+  Pair make_pair(const StepContext<D>& c) {
+    const double h = c.kernel.h;
+    return {h, cfg_.eta * cfg_.eta * h * h, cfg_.alpha, cfg_.beta, this};
+  }
   ArtificialViscosityConfig cfg_;
   double cfl_;
   std::vector<std::vector<double>> rings_;  ///< one a thread (scratch, kept between steps)

@@ -13,9 +13,10 @@
 // result is the same bits as when every term walked the neighbours alone, one pass per term.
 // No pair function may read what a store of the same pass writes. Work that is symmetric in the
 // pair (the viscous Pi_ij) is cheaper once per pair than twice inside the walk (formed on both
-// sides, the paper disc's steps took 17 % longer, docs/performance-notes.md, 2026-12-18 sixth):
-// viscosity forms it for a block of rows just before the block is walked (before_rows below). Every add(), and the walk's lambdas, are inlined
-// by force: in 3D GCC kept momentum's add() or the rates walk's body out of line, a call per visit
+// sides, the paper disc's steps took 17 % longer; docs/performance-notes.md, "Session of
+// 2026-12-18 (sixth)"): viscosity forms it for a block of rows just before the block is walked
+// (before_rows below). Every add(), and the walk's lambdas, are inlined by force: in 3D GCC kept
+// momentum's add() or the rates walk's body out of line, a call per visit
 // (docs/performance-notes.md, 2026-12-18).
 #include <omp.h>
 

@@ -9,7 +9,8 @@
 //   update()    integrate each term's own state by dt (damage); density and x by the core
 //   then at x_{n+1}: neighbour search, EOS, stress = -p I + S (core), and the forces:
 //   prepare()   per-particle state (damage on stress, the gradient correction's own walk,
-//               artificial stress tensor)
+//               artificial stress tensor; viscosity's Pi_ij of every pair where its ring would
+//               not be short, or with ghosts)
 //   forces pass one neighbour walk adding every force term to the acceleration (momentum,
 //               viscosity, its Pi_ij formed once a pair in the walk, artificial stress)
 //   finish()    per-particle forces and rates (damage growth, plate contact)

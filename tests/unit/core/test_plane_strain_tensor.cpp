@@ -63,7 +63,7 @@ TEST(PlaneStrainTensor, ASavedStateWithOutOfPlaneShearIsRefused) {
     solver->load_state(state);
     FAIL() << "loaded an out-of-plane shear";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("particle 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("field S: entry 3 "), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("out-of-plane shear"), std::string::npos) << e.what();
   }
 }

@@ -71,17 +71,18 @@ TEST(PairPass, FusedForcesEqualOneWalkPerTermBitForBit) {
 }
 
 // Viscosity forms each Pi_ij once, at the pair's lower index, and finds it again in a short ring
-// from the other side (terms/artificial_viscosity.hpp): every visit must see the bits of Monaghan's
-// formula formed right there, on one thread and on two (where the second thread forms the rows
-// before its own that it reaches back to).
-TEST(PairPass, ViscosityFromItsRingEqualsPiFormedAtEveryVisit) {
-  DiscInImpact d;
-  sim::Particles<2> p = d.solver->particles();
-  const auto& pairs = d.solver->pairs();
+// from the other side (terms/artificial_viscosity.hpp), or, where the ring would be long, in an
+// array by pair formed before the pass: every visit must see the bits of Monaghan's formula formed
+// right there, on one thread and on two (where the second thread forms the rows before its own
+// that it reaches back to).
+void expect_viscosity_is_pi_formed_at_every_visit(const sim::Solver<2>& solver, const sim::Scene& scene,
+                                                  bool formed_before_pass) {
+  sim::Particles<2> p = solver.particles();
+  const auto& pairs = solver.pairs();
   const std::size_t n = p.size();
   ASSERT_GE(n, sim::kMinParallelParticles);
-  const auto& cfg = d.scene.viscosity;
-  const double h = d.solver->setup().kernel.h;
+  const auto& cfg = scene.viscosity;
+  const double h = solver.setup().kernel.h;
   std::vector<sim::Vec<2>> want(n, sim::Vec<2>::Zero());
   std::size_t approaching = 0;
   for (std::size_t i = 0; i < n; ++i)
@@ -97,18 +98,48 @@ TEST(PairPass, ViscosityFromItsRingEqualsPiFormedAtEveryVisit) {
       }
       want[i] -= p.mass[q.j] * pi * q.grad_w;
     });
-  EXPECT_GT(approaching, n);
-  sim::StepContext<2> ctx{p, pairs, d.solver->setup().kernel, d.solver->setup().materials, d.scene.spacing,
-                          0, 0};
+  EXPECT_GT(approaching, n / 4);
+  sim::StepContext<2> ctx{p, pairs, solver.setup().kernel, solver.setup().materials, scene.spacing, 0, 0};
   for (int threads : {1, 2}) {
     const sim::ScopedThreads scoped(threads);
-    sim::ArtificialViscosity<2> viscosity(cfg, d.scene.time.cfl);
+    sim::ArtificialViscosity<2> viscosity(cfg, scene.time.cfl);
     viscosity.prepare(ctx);
+    EXPECT_EQ(viscosity.formed_before_pass(), formed_before_pass);
     for (auto& a : p.a) a.setZero();
     sim::gather<2>(pairs, p, n, viscosity.pair(ctx));
     for (std::size_t i = 0; i < n; ++i)
       ASSERT_EQ(p.a[i], want[i]) << "particle " << i << ", threads " << threads;
   }
+}
+
+TEST(PairPass, ViscosityFromItsRingEqualsPiFormedAtEveryVisit) {
+  DiscInImpact d;
+  expect_viscosity_is_pi_formed_at_every_visit(*d.solver, d.scene, false);
+}
+
+// Periodic in x: the slab's two ends collide through the face. They are near each other in the
+// particle order (the cells are binned row by row along x), so the ring serves.
+TEST(PairPass, ViscosityAcrossAPeriodicFaceEqualsPiFormedAtEveryVisit) {
+  const sim::Scene scene =
+      sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/tests/parallel/periodic_slab.toml",
+                      {"spacing=0.001", "output.dir=\"/tmp\""});
+  auto solver = sim::build_solver<2>(scene);
+  for (int k = 0; k < 5; ++k) solver->step();
+  expect_viscosity_is_pi_formed_at_every_visit(*solver, scene, false);
+}
+
+// Periodic in y instead, and compressed along x: the neighbours through the face are the first and
+// the last rows of cells, as far apart in the order as can be. A ring would be as long as the pairs
+// on every thread: every Pi_ij is formed before the pass instead.
+TEST(PairPass, ViscosityWithNeighboursFarApartInTheOrderEqualsPiFormedAtEveryVisit) {
+  const sim::Scene scene =
+      sim::load_scene(std::string(SPHFRAC_SOURCE_DIR) + "/tests/parallel/periodic_slab.toml",
+                      {"spacing=0.001", "output.dir=\"/tmp\"", "domain.periodic=[false, true]",
+                       "bodies.0.initial_velocity_gradient=[[-1000.0, 0.0], [0.0, 0.0]]",
+                       "domain.min=[-0.1, 0.0]", "domain.max=[0.2, 0.02]"});
+  auto solver = sim::build_solver<2>(scene);
+  for (int k = 0; k < 5; ++k) solver->step();
+  expect_viscosity_is_pi_formed_at_every_visit(*solver, scene, true);
 }
 
 TEST(PairPass, FusedRatesEqualOneWalkPerTermBitForBit) {
