@@ -115,7 +115,7 @@ void Solver<D>::evaluate_forces() {
     p_.pressure[i] = m.pressure(p_.rho[i]);
     p_.sound_speed[i] = m.sound_speed(p_.rho[i]);
     p_.stress[i] = -p_.pressure[i] * Mat3::Identity();
-    if (elastic) p_.stress[i] += Mat3(p_.S[i]);
+    if (elastic) add_to(p_.stress[i], p_.S[i]);
   }
   StepContext<D> ctx{p_, pairs_, setup_.kernel, setup_.materials, setup_.dx, time_, 0, reduce(), &sum_terms_};
   core_seconds_ += seconds_since(t0);

@@ -48,8 +48,24 @@ struct PlaneStrainTensor {
   }
 };
 
-/// The type the particles store S and the stress in: the plane-strain form in 2D, a Mat3 in 3D.
+/// The type the particles store S in: the plane-strain form in 2D, a Mat3 in 3D.
 template <int D>
 using StressTensor = std::conditional_t<D == 2, PlaneStrainTensor, Mat3>;
+
+// m += t and t += dt r entry for entry in scalar arithmetic (the same sums as Mat3's): through a
+// Mat3 temporary, the vector loads of what was just stored entry by entry stalled the store
+// buffer, and the EOS loop that adds S to the stress took twice as long.
+inline void add_to(Mat3& m, const Mat3& t) { m += t; }
+inline void add_to(Mat3& m, const PlaneStrainTensor& t) {
+  m(0, 0) += t.xx, m(1, 0) += t.yx, m(2, 0) += 0.0;
+  m(0, 1) += t.xy, m(1, 1) += t.yy, m(2, 1) += 0.0;
+  m(0, 2) += 0.0, m(1, 2) += 0.0, m(2, 2) += t.zz;
+}
+inline void add_scaled(Mat3& t, double dt, const Mat3& r) { t += dt * r; }
+inline void add_scaled(PlaneStrainTensor& t, double dt, const Mat3& r) {
+  assert(PlaneStrainTensor::is_plane_strain(r) || !r.allFinite());
+  t.xx += dt * r(0, 0), t.yx += dt * r(1, 0), t.xy += dt * r(0, 1), t.yy += dt * r(1, 1),
+      t.zz += dt * r(2, 2);
+}
 
 }  // namespace sim

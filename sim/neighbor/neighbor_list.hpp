@@ -55,6 +55,15 @@ struct NeighborList {
   [[gnu::always_inline]] void for_each_row_pair(std::size_t i, F&& f) const {
     on_box([&](auto periodic) { rows<decltype(periodic)::value>(i, f); });
   }
+  /// Calls f(i, k, dx) for the neighbours i < j of particle j only (the transpose; dx = x_j - x_i).
+  template <class F>
+  void for_each_lower_pair(std::size_t j, F&& f) const {
+    on_box([&](auto periodic) {
+      const Vec<D> xj = x_[j];
+      for (std::uint32_t q = lower_offset[j]; q < lower_offset[j + 1]; ++q)
+        f(lower_i[q], lower_pair[q], separation<decltype(periodic)::value>(xj, lower_i[q]));
+    });
+  }
   /// Record the positions and box the pairs are for (every search calls this). The list reads
   /// the positions through this pointer: they must stay alive and unchanged until the next
   /// build (the solver moves particles only between builds).

@@ -80,13 +80,16 @@ class ArtificialViscosity final : public Term<D> {
       // While block [b, e) is walked the ring holds the pairs of the rows up to e - 1: the
       // block's own rows, and back to the first row any particle of the block has a lower
       // neighbour in.
-      std::size_t reach = first, held = 1;
+      std::size_t reach = first, held = 1, reaching = first;  // [first, reaching): reach back past first
       for (std::size_t b = first; b < last; b += kRowBlock) {
         const std::size_t e = std::min(last, b + kRowBlock);
         std::size_t from = b;
-        for (std::size_t j = b; j < e; ++j)
-          if (nl.lower_offset[j] != nl.lower_offset[j + 1])
-            from = std::min<std::size_t>(from, nl.lower_i[nl.lower_offset[j]]);  // ascending: the first
+        for (std::size_t j = b; j < e; ++j) {
+          if (nl.lower_offset[j] == nl.lower_offset[j + 1]) continue;
+          const std::size_t lowest = nl.lower_i[nl.lower_offset[j]];  // ascending: the first
+          from = std::min(from, lowest);
+          if (lowest < first) reaching = j + 1;
+        }
         reach = std::min(reach, from);
         held = std::max<std::size_t>(held, nl.offset[e] - nl.offset[from]);
       }
@@ -94,11 +97,11 @@ class ArtificialViscosity final : public Term<D> {
       r.resize(std::bit_ceil(held));
       ring = r.data();
       mask = static_cast<std::uint32_t>(r.size() - 1);
-      // Their pairs with the thread's particles (formed by the other thread too: the same values,
-      // and the same maximum).
-      for (std::size_t i = reach; i < first; ++i)
-        pairs->for_each_row_pair(i, [&](std::uint32_t j, std::uint32_t k, const Vec<D>& dx) {
-          if (j >= first) ring[k & mask] = form(p, i, j, dx);
+      // The pairs of the thread's particles with rows before `first` (the other thread forms them
+      // too: the same values, and the same maximum), from the upper side: the same bits.
+      for (std::size_t j = first; j < reaching; ++j)
+        nl.for_each_lower_pair(j, [&](std::uint32_t i, std::uint32_t k, const Vec<D>& dx) {
+          if (i < first) ring[k & mask] = form(p, j, i, dx);
         });
     }
     void before_rows(const Particles<D>& p, std::size_t b, std::size_t e) {

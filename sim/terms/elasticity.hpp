@@ -127,9 +127,9 @@ class Elasticity final : public Term<D> {
       if (corrected) grad = grad * p.gradient_correction[i];
       const double shear = (*materials)[p.material[i]].shear;
       if constexpr (D == 2) {
-        p.S[i] += dt * plane_strain_jaumann_rate(p.S[i], grad, shear);
+        add_scaled(p.S[i], dt, plane_strain_jaumann_rate(p.S[i], grad, shear));
       } else {
-        p.S[i] += dt * jaumann_stress_rate(p.S[i], grad, shear);
+        add_scaled(p.S[i], dt, jaumann_stress_rate(p.S[i], grad, shear));
       }
     }
   };
