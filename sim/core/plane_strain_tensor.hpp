@@ -34,13 +34,7 @@ struct PlaneStrainTensor {
     a << xx, xy, 0.0, yx, yy, 0.0, 0.0, 0.0, zz;
     return a;
   }
-  /// Entry for entry, as Mat3's +=.
-  PlaneStrainTensor& operator+=(const PlaneStrainTensor& o) {
-    xx += o.xx, yx += o.yx, xy += o.xy, yy += o.yy, zz += o.zz;
-    return *this;
-  }
   bool operator==(const PlaneStrainTensor&) const = default;
-  bool allFinite() const { return full().allFinite(); }
 
   /// Whether a Mat3 has the form (out-of-plane shear zero, of either sign).
   static bool is_plane_strain(const Mat3& a) {

@@ -34,11 +34,10 @@ FieldSource scalar_field(const std::string& name, const std::vector<T>& v) {
   return scalar_field(name, [&v](std::size_t i) { return static_cast<double>(v[i]); });
 }
 
-template <class Tensor>  // a Mat3 or the 2D solver's PlaneStrainTensor
-FieldSource tensor_field(const std::string& name, const std::vector<Tensor>& v) {
+FieldSource tensor_field(const std::string& name, const std::vector<Mat3>& v) {
   return {name, 6, [&v](std::size_t begin, std::size_t end, double* out) {
             for (std::size_t i = begin; i < end; ++i, out += 6) {
-              const Mat3 s = v[i];
+              const Mat3& s = v[i];
               out[0] = s(0, 0), out[1] = s(1, 1), out[2] = s(2, 2), out[3] = s(0, 1), out[4] = s(1, 2),
               out[5] = s(0, 2);
             }

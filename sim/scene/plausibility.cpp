@@ -17,16 +17,17 @@ namespace sim {
 namespace {
 
 // Peak resident memory of `sphfrac run` (the kernel's count, /usr/bin/time), measured on whole runs.
-// 2D: docs/performance.md (regenerated at dc5c3a3): the RSS a particle adds between the 2,029- and the
-// 80,000-particle runs, 988 B, and 24.4 MiB at 2,029 particles, so about 23.6 MB before any particle.
+// 2D: docs/performance.md (regenerated at eb77536): the RSS a particle adds between the 2,029- and the
+// 80,000-particle runs, 988 B, and 24.5 MiB at 2,029 particles, so about 23.7 MB before any particle.
 constexpr double kBytesPerParticle2d = 988;
-constexpr double kFixedBytes2d = 24.4 * 1048576 - 2029 * kBytesPerParticle2d;
+constexpr double kFixedBytes2d = 24.5 * 1048576 - 2029 * kBytesPerParticle2d;
 // 3D: measured for this check (/usr/bin/time, peak RSS, one thread, bench/peers/sphere.toml: the paper
-// disc's physics) at dc5c3a3 on a sphere of radius 0.05 m at spacing 5 mm (4,224 particles) and 2.5 mm
-// (33,552 particles), 3 us with a frame every 1 us: 31,556 KiB and 103,568 KiB, so about 2,510 B a
-// particle over 20 MB (2,870 B while viscosity kept one Pi_ij a pair). A 3D particle has about four
-// times the 2D neighbours (4/3 pi (2 f)^3 against pi (2 f)^2 at f = 1.5), hence the larger pair list.
-constexpr double kBytesPerParticle3d = (103568.0 - 31556.0) * 1024 / (33552 - 4224);
+// disc's physics) on the code of the commit that wrote these numbers (after ba67808), on a sphere of
+// radius 0.05 m at spacing 5 mm (4,224 particles) and 2.5 mm (33,552 particles), 3 us with a frame
+// every 1 us: 31,556 KiB and 103,764 KiB, so about 2,520 B a particle over 20 MB (2,870 B while
+// viscosity kept one Pi_ij a pair). A 3D particle has about four times the 2D neighbours
+// (4/3 pi (2 f)^3 against pi (2 f)^2 at f = 1.5), hence the larger pair list.
+constexpr double kBytesPerParticle3d = (103764.0 - 31556.0) * 1024 / (33552 - 4224);
 constexpr double kFixedBytes3d = 31556.0 * 1024 - 4224 * kBytesPerParticle3d;
 
 // Plausible ranges for rock, for warnings only (a value outside is almost always a unit slip).

@@ -36,12 +36,14 @@ class ArtificialViscosity final : public Term<D> {
     mu_max_of_thread_.assign(rings_.size(), 0.0);
     mu_max_before_ = 0;
     by_pair_.clear();
-    std::size_t span = 0;  // pairs from a particle's first lower neighbour's row to its own row's end
+    if (c.p.ghosts == 0) {
+      std::size_t span = 0;  // pairs from a particle's first lower neighbour's row to its row's end
 #pragma omp parallel for schedule(static) reduction(max : span) if (n >= kMinParallelParticles)
-    for (std::size_t j = 0; j < n; ++j)
-      if (nl.lower_offset[j] != nl.lower_offset[j + 1])
-        span = std::max<std::size_t>(span, nl.offset[j + 1] - nl.offset[nl.lower_i[nl.lower_offset[j]]]);
-    if (c.p.ghosts == 0 && span <= nl.j.size() / kShortRing) return;
+      for (std::size_t j = 0; j < n; ++j)
+        if (nl.lower_offset[j] != nl.lower_offset[j + 1])
+          span = std::max<std::size_t>(span, nl.offset[j + 1] - nl.offset[nl.lower_i[nl.lower_offset[j]]]);
+      if (span <= nl.j.size() / kShortRing) return;
+    }
     fit(by_pair_, nl.j.size());
     double mu_max = 0;
 #pragma omp parallel if (n >= kMinParallelParticles) reduction(max : mu_max)
@@ -148,8 +150,8 @@ class ArtificialViscosity final : public Term<D> {
 
  private:
   /// The ring is used while a particle's lower neighbours reach back at most this fraction of the
-  /// pairs (on a body binned cell by cell, a few cell rows: 1/26 of the pairs for the 80,000-
-  /// particle disc, 1/4 for the 2,029-particle one).
+  /// pairs: on a body binned cell by cell, a few rows of cells (the paper disc and a slab periodic
+  /// along its cell rows use the ring, a slab periodic across them the array: test_pair_pass.cpp).
   static constexpr std::size_t kShortRing = 2;
   Pair make_pair(const StepContext<D>& c) {
     const double h = c.kernel.h;

@@ -3,6 +3,7 @@
 // out-of-plane shear, which a plane-strain run cannot carry, is refused by name.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -36,12 +37,23 @@ TEST(PlaneStrainTensor, HoldsEveryEntryOfTheMat3ItIsMadeFrom) {
   EXPECT_NE(back(0, 1), back(1, 0));
 }
 
-TEST(PlaneStrainTensor, AddsAsAMat3Adds) {
+// The two ways the solver changes S and the stress with it (sim/solver.cpp, terms/elasticity.hpp):
+// the same bits as the Mat3 arithmetic they replace.
+TEST(PlaneStrainTensor, AddToAndAddScaledGiveTheMat3Sums) {
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 100; ++trial) {
     const sim::Mat3 a = random_plane_strain(rng), b = random_plane_strain(rng);
+    const double p = 1e6 * (trial - 50);
+    sim::Mat3 stress = -p * sim::Mat3::Identity(), want = stress;
+    sim::add_to(stress, sim::PlaneStrainTensor(a));
+    want += a;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(stress(r, c), want(r, c)) << r << c;
+        EXPECT_EQ(std::signbit(stress(r, c)), std::signbit(want(r, c))) << r << c;  // +0 out of plane
+      }
     sim::PlaneStrainTensor t = a;
-    t += 1e-9 * b;  // an expression, as the stress update writes it
+    sim::add_scaled(t, 1e-9, b);
     sim::Mat3 m = a;
     m += 1e-9 * b;
     EXPECT_TRUE(sim::Mat3(t) == m);

@@ -133,8 +133,8 @@ TEST(Plausibility, TheEstimateNamesParticlesSpacingMemoryAndSteps) {
   const sim::Scene s = sim::parse_scene(edit(scene(), "spacing = 0.005", "target_count = 2029"), kFile);
   const sim::RunEstimate e = sim::estimate_run(s);
   EXPECT_NEAR(static_cast<double>(e.particles), 2029, 21);
-  // 2D: 988 B a particle over about 23.6 MB fixed (docs/performance.md).
-  EXPECT_NEAR(e.memory_bytes, 23.58e6 + 988 * static_cast<double>(e.particles), 0.1e6);
+  // 2D: 988 B a particle over about 23.7 MB fixed (docs/performance.md).
+  EXPECT_NEAR(e.memory_bytes, 23.69e6 + 988 * static_cast<double>(e.particles), 0.1e6);
   // Courant bound of the paper disc: cfl 0.3, h = 1.5 dx, c_L + v = 2,718 m/s, 1 ms: about 3,100 steps.
   EXPECT_NEAR(e.min_steps,
               1e-3 / (0.3 * 1.5 * s.spacing / (std::sqrt((12.2e9 + 4 * 2.67e9 / 3) / 2300) + 100)), 1);
