@@ -638,8 +638,9 @@ Energies Solver<D>::energies() const {
     if (m.shear > 0) t[1] += p_.mass[i] / p_.rho[i] * (dev.array() * dev.array()).sum() / (4.0 * m.shear);
   }
   Energies e;
-  e.kinetic = reproducible_sum(sum_terms_.data(), n, 2, reduce());
-  e.elastic = reproducible_sum(sum_terms_.data() + 1, n, 2, reduce());
+  const auto sums = reproducible_sums<2>(sum_terms_.data(), n, reduce());
+  e.kinetic = sums[0];
+  e.elastic = sums[1];
   energies_ = e;
   energies_version_ = state_version_;
   return e;
@@ -647,13 +648,14 @@ Energies Solver<D>::energies() const {
 
 template <int D>
 Vec<D> Solver<D>::momentum() const {
+  const ScopedThreads threads(tuner_.threads());  // as energies()
   const std::size_t n = p_.owned();
   fit(sum_terms_, D * n);  // every term is written below
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
   for (std::size_t i = 0; i < n; ++i)
     Eigen::Map<Vec<D>>(sum_terms_.data() + D * i) = p_.mass[i] * synchronized_velocity(i);
-  Vec<D> mom;
-  for (int a = 0; a < D; ++a) mom[a] = reproducible_sum(sum_terms_.data() + a, n, D, reduce());
-  return mom;
+  const auto sums = reproducible_sums<D>(sum_terms_.data(), n, reduce());
+  return Eigen::Map<const Vec<D>>(sums.data());
 }
 
 template <int D>

@@ -8,56 +8,89 @@
 // T1 + T2 rounded once, is the same everywhere; it is Sum x to about 2^-50 of n max|x|.
 // An exact long accumulator (Kulisch) cost 40 instructions a value here, 5 % of a paper disc
 // step for the time series; this costs about 9 flops a value, and vectorises.
+#include <omp.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
 
 #include "sim/core/reduction.hpp"
+#include "sim/core/types.hpp"
 
 namespace sim {
 
-/// Sum over i < n of x[i * stride] on this process, and over all processes through `r` (collective:
-/// four reductions).
-inline double reproducible_sum(const double* x, std::size_t n, std::size_t stride = 1,
-                               const Reduction& r = Reduction::alone()) {
-  auto value = [&](std::size_t i) { return x[i * stride]; };
-  double m = 0;
-  bool not_finite = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = std::abs(value(i));
-    m = std::max(m, a);
-    not_finite |= !std::isfinite(a);
+/// The sums over i < n of x[i * K + k], k < K (K series stored interleaved), on this process, and
+/// over all processes through `r` (collective: four reductions a series). The values are read on
+/// the calling thread's team when n is large (the parts' sums are exact, so any split gives the
+/// same bits), and each series' two passes read all K at once.
+template <std::size_t K>
+std::array<double, K> reproducible_sums(const double* x, std::size_t n,
+                                        const Reduction& r = Reduction::alone()) {
+  std::array<double, K> m{}, total{};
+  std::array<bool, K> not_finite{};
+  {
+    double mk[K] = {};
+    bool bad[K] = {};
+#pragma omp parallel for schedule(static) reduction(max       \
+                                                    : mk[:K]) \
+    reduction(||                                              \
+              : bad[:K]) if (n >= kMinParallelParticles)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < K; ++k) {
+        const double a = std::abs(x[i * K + k]);
+        mk[k] = std::max(mk[k], a);
+        bad[k] = bad[k] || !(a <= std::numeric_limits<double>::max());  // inf or NaN
+      }
+    for (std::size_t k = 0; k < K; ++k) m[k] = mk[k], not_finite[k] = bad[k];
   }
-  m = r.max(not_finite ? std::numeric_limits<double>::infinity() : m);
-  const double count = r.sum(static_cast<double>(n));
-  if (m == 0) return 0.0;
-  int em = 0, en = 0;
-  std::frexp(m, &em);      // m < 2^em
-  std::frexp(count, &en);  // count < 2^en
-  // Grid 1: multiples of u1 = s1 2^-53, s1 = 2^(em + en + 1), so n (max|x| + u1) < s1 / 2.
-  const double s1 = std::ldexp(1.0, em + en + 1);
-  if (!std::isfinite(m) || !std::isfinite(s1)) {  // inf, NaN or near overflow: a plain sum says so
-    double plain = 0;
-    for (std::size_t i = 0; i < n; ++i) plain += value(i);
-    return r.sum(plain);
+  std::array<double, K> s1{}, s2{};
+  std::array<bool, K> plain{};
+  bool any_grid = false;
+  for (std::size_t k = 0; k < K; ++k) {
+    m[k] = r.max(not_finite[k] ? std::numeric_limits<double>::infinity() : m[k]);
+    const double count = r.sum(static_cast<double>(n));
+    if (m[k] == 0) continue;  // total[k] = 0
+    int em = 0, en = 0;
+    std::frexp(m[k], &em);   // m < 2^em
+    std::frexp(count, &en);  // count < 2^en
+    // Grid 1: multiples of u1 = s1 2^-53, s1 = 2^(em + en + 1), so n (max|x| + u1) < s1 / 2.
+    s1[k] = std::ldexp(1.0, em + en + 1);
+    // inf, NaN or near overflow: a plain sum (in index order) says so.
+    plain[k] = !std::isfinite(m[k]) || !std::isfinite(s1[k]);
+    // Grid 2 for the remainders (|x - q1| <= u1): the same rule with max u1.
+    if (!plain[k]) s2[k] = std::ldexp(s1[k], en + 1 - 53), any_grid = true;
   }
-  // Grid 2 for the remainders (|x - q1| <= u1): the same rule with max u1.
-  const double s2 = std::ldexp(s1, en + 1 - 53);
-  double t1 = 0, t2 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = value(i);
-    const double q1 = (s1 + x) - s1;  // x on grid 1 (exact: the rounding of s1 + x)
-    const double rest = x - q1;       // exact
-    const double q2 = (s2 + rest) - s2;
-    t1 += q1;  // exact in any order
-    t2 += q2;
+  double t1[K] = {}, t2[K] = {};
+  if (any_grid) {
+#pragma omp parallel for schedule(static) reduction(+ : t1[:K], t2[:K]) if (n >= kMinParallelParticles)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < K; ++k) {  // every series (the others' sums are not used)
+        const double v = x[i * K + k];
+        const double q1 = (s1[k] + v) - s1[k];  // v on grid 1 (exact: the rounding of s1 + v)
+        const double rest = v - q1;             // exact
+        const double q2 = (s2[k] + rest) - s2[k];
+        t1[k] += q1;  // exact in any order
+        t2[k] += q2;
+      }
   }
-  return r.sum(t1) + r.sum(t2);  // exact sums of exact parts; one rounding
+  for (std::size_t k = 0; k < K; ++k) {
+    if (m[k] == 0) continue;
+    if (plain[k]) {
+      double sum = 0;
+      for (std::size_t i = 0; i < n; ++i) sum += x[i * K + k];
+      total[k] = r.sum(sum);
+    } else {
+      total[k] = r.sum(t1[k]) + r.sum(t2[k]);  // exact sums of exact parts; one rounding
+    }
+  }
+  return total;
 }
+
 inline double reproducible_sum(const std::vector<double>& x, const Reduction& r = Reduction::alone()) {
-  return reproducible_sum(x.data(), x.size(), 1, r);
+  return reproducible_sums<1>(x.data(), x.size(), r)[0];
 }
 
 }  // namespace sim

@@ -10,19 +10,28 @@ bool VerletList<D>::moved_too_far(const std::vector<Vec<D>>& x, double half_skin
   // A pair has closed by |d_i - d_j| <= |d_i - c| + |d_j - c| for the displacements d since the
   // search and any common shift c: measured from the middle of the displacements' bounding box, a
   // body in flight (or any rigid translation) never needs a new search; c = 0 is the old rule.
+  // Both loops on the step's threads: a minimum, a maximum and an "any" are exact in any order.
   const auto& box = cells_.box();
-  Vec<D> lo = Vec<D>::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (std::size_t i = 0; i < x.size(); ++i) {
+  const std::size_t n = x.size();
+  double lo[D], hi[D];
+  for (int a = 0; a < D; ++a) lo[a] = std::numeric_limits<double>::infinity(), hi[a] = -lo[a];
+#pragma omp parallel for schedule(static) reduction(min       \
+                                                    : lo[:D]) \
+    reduction(max                                             \
+              : hi[:D]) if (n >= kMinParallelParticles)
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec<D> d = box.wrap(x[i] - reference_[i]);
-    lo = lo.cwiseMin(d);
-    hi = hi.cwiseMax(d);
+    for (int a = 0; a < D; ++a) lo[a] = std::min(lo[a], d[a]), hi[a] = std::max(hi[a], d[a]);
   }
-  const Vec<D> c = 0.5 * (lo + hi);
-  if (!c.allFinite()) return true;  // NaN (or no particle): search again
+  Vec<D> c;
+  for (int a = 0; a < D; ++a) c[a] = 0.5 * (lo[a] + hi[a]);
+  if (!c.allFinite()) return true;  // no particle: search again (a NaN fails the test below)
   const double limit2 = half_skin * half_skin;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (!((box.wrap(x[i] - reference_[i]) - c).squaredNorm() <= limit2)) return true;  // NaN: search again
-  return false;
+  bool far = false;
+#pragma omp parallel for schedule(static) reduction(|| : far) if (n >= kMinParallelParticles)
+  for (std::size_t i = 0; i < n; ++i)
+    far = far || !((box.wrap(x[i] - reference_[i]) - c).squaredNorm() <= limit2);  // NaN: search again
+  return far;
 }
 
 template <int D>

@@ -95,8 +95,8 @@ class Damage final : public Term<D> {
       volumes[2 * i] = p.mass[i] / p.rho[i];
       volumes[2 * i + 1] = volumes[2 * i] * p.damage[i];
     }
-    const double volume = reproducible_sum(volumes.data(), p.owned(), 2, c.reduce);
-    const double damaged = reproducible_sum(volumes.data() + 1, p.owned(), 2, c.reduce);
+    const auto sums = reproducible_sums<2>(volumes.data(), p.owned(), c.reduce);
+    const double volume = sums[0], damaged = sums[1];
     mean_damage_ = volume > 0 ? damaged / volume : 0;
     ++this->sweeps;
   }

@@ -68,8 +68,9 @@ class PlateContact final : public Term<D> {
     for (std::size_t i = 0; i < p.owned(); ++i)
       if (force[2 * i] > 0) totals_.max_overlap = std::max(totals_.max_overlap, force[2 * i] / k_);
     // The same totals on any thread or process count.
-    total_force_ = reproducible_sum(force, p.owned(), 2, c.reduce);
-    total_power_ = reproducible_sum(power, p.owned(), 2, c.reduce);
+    const auto totals = reproducible_sums<2>(force, p.owned(), c.reduce);  // force and power interleaved
+    total_force_ = totals[0];
+    total_power_ = totals[1];
     totals_.max_overlap = c.reduce.max(totals_.max_overlap);
     if (total_force_ > 0 && !totals_.first_contact) totals_.first_contact = c.time;
     min_mass_ = std::numeric_limits<double>::infinity();  // none held: no bound from here

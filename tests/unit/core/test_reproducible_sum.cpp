@@ -1,10 +1,13 @@
 // reproducible_sum: the same bits for any order of the values (and so any split between threads
 // or processes, which the multi-process tests check through whole frame files), close to the
-// true sum, and through cancellation that a plain sum loses.
+// true sum, and through cancellation that a plain sum loses; reproducible_sums, K interleaved
+// series at once on the threads, gives each series' bits alone on one thread.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -66,6 +69,33 @@ TEST(ReproducibleSum, CancellationAPlainSumLoses) {
   EXPECT_NEAR(rsum(v), small, 1e-15 * 1e10 * 1002);
   std::reverse(v.begin(), v.end());
   EXPECT_EQ(rsum(v), rsum(std::vector<double>(v.rbegin(), v.rend())));
+}
+
+TEST(ReproducibleSum, InterleavedSeriesOnThreadsAreEachSeriesAlone) {
+  // Three series of 5,000 (above the threads' threshold): wide exponents, one all zero, and one
+  // with an infinity in it (the plain sum's path), on 1 and 2 threads.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-30, 30);
+  const std::size_t n = 5000;
+  std::vector<double> x(3 * n), series[3];
+  for (std::size_t i = 0; i < n; ++i) {
+    x[3 * i] = std::ldexp(mantissa(rng), exponent(rng));
+    x[3 * i + 1] = 0.0;
+    x[3 * i + 2] = i == 4321 ? std::numeric_limits<double>::infinity() : mantissa(rng);
+    for (int k = 0; k < 3; ++k) series[k].push_back(x[3 * i + k]);
+  }
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    const auto sums = sim::reproducible_sums<3>(x.data(), n);
+    for (int k = 0; k < 3; ++k) {
+      const double alone = rsum(series[k]);
+      EXPECT_EQ(std::memcmp(&sums[k], &alone, sizeof(double)), 0)
+          << "series " << k << ", threads " << threads;
+    }
+    EXPECT_TRUE(std::isinf(sums[2]));
+  }
+  omp_set_num_threads(omp_get_num_procs());
 }
 
 }  // namespace
