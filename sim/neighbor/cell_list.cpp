@@ -37,11 +37,14 @@ void build_transpose(NeighborList<D>& out, const std::vector<std::uint32_t>& row
   {
     const std::size_t b = static_cast<std::size_t>(omp_get_thread_num()),
                       used = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t lo = n * b / used, hi = n * (b + 1) / used;
-    std::uint32_t* cursor = out.cursor.data() + b * n;
-    std::fill(cursor, cursor + n, 0u);  // each block clears its own counters
+    // Blocks of about equal pair counts (balanced_rows), in the order the rows are visited.
     const bool reordered = !row_order.empty();
     auto row = [&](std::size_t pos) -> std::size_t { return reordered ? row_order[pos] : pos; };
+    const auto [lo, hi] =
+        reordered ? std::pair<std::size_t, std::size_t>(n * b / used, n * (b + 1) / used)
+                  : balanced_rows(out.offset.data(), n, static_cast<int>(b), static_cast<int>(used));
+    std::uint32_t* cursor = out.cursor.data() + b * n;
+    std::fill(cursor, cursor + n, 0u);  // each block clears its own counters
     for (std::size_t pos = lo; pos < hi; ++pos)
       for (std::uint32_t k = out.offset[row(pos)]; k < out.offset[row(pos) + 1]; ++k) ++cursor[out.j[k]];
 #pragma omp barrier
@@ -235,13 +238,18 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
       return x[i] - x[j];
   };
   out.offset.assign(n + 1, 0);
+  // Both passes cut the rows by their candidates (balanced_rows), not by particles.
   // Pass 1: count the candidates inside the support.
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t count = 0;
-    for (std::uint32_t c = candidates.offset[i]; c < candidates.offset[i + 1]; ++c)
-      count += separation(i, candidates.j[c]).squaredNorm() < support2;
-    out.offset[i + 1] = count;
+#pragma omp parallel if (n >= kMinParallelParticles)
+  {
+    const auto [first, last] =
+        balanced_rows(candidates.offset.data(), n, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = first; i < last; ++i) {
+      std::uint32_t count = 0;
+      for (std::uint32_t c = candidates.offset[i]; c < candidates.offset[i + 1]; ++c)
+        count += separation(i, candidates.j[c]).squaredNorm() < support2;
+      out.offset[i + 1] = count;
+    }
   }
   counts_to_offsets(out.offset);
   resize_pairs(out, out.offset[n]);
@@ -252,18 +260,21 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
   std::uint32_t* pair_j = out.j.data();
   double* pair_w = out.w.data();
   double* pair_dw = out.dw_over_r.data();
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = out.offset[i];
-    const std::uint32_t first = candidates.offset[i], last = candidates.offset[i + 1];
-    for (std::uint32_t c = first; c < last; ++c) {
-      const std::uint32_t j = candidates.j[c];
-      const Vec<D> d = separation(i, j);
-      const double r2 = d.squaredNorm();
-      if (r2 < support2) {
-        pair_j[k] = j;
-        local_kernel.w_and_dw_over_r(std::sqrt(r2), pair_w[k], pair_dw[k]);
-        ++k;
+#pragma omp parallel if (n >= kMinParallelParticles)
+  {
+    const auto [first, last] =
+        balanced_rows(candidates.offset.data(), n, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = first; i < last; ++i) {
+      std::size_t k = out.offset[i];
+      for (std::uint32_t c = candidates.offset[i]; c < candidates.offset[i + 1]; ++c) {
+        const std::uint32_t j = candidates.j[c];
+        const Vec<D> d = separation(i, j);
+        const double r2 = d.squaredNorm();
+        if (r2 < support2) {
+          pair_j[k] = j;
+          local_kernel.w_and_dw_over_r(std::sqrt(r2), pair_w[k], pair_dw[k]);
+          ++k;
+        }
       }
     }
   }

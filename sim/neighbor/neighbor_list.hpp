@@ -13,6 +13,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "sim/core/balanced_range.hpp"
 #include "sim/core/types.hpp"
 #include "sim/neighbor/periodic_box.hpp"
 
@@ -44,6 +45,12 @@ struct NeighborList {
   std::size_t pairs() const { return 2 * j.size(); }
   std::uint32_t neighbors(std::size_t i) const {
     return offset[i + 1] - offset[i] + lower_offset[i + 1] - lower_offset[i];
+  }
+  /// Rows [first, last) of `thread` of `threads` among particles [0, n): of about equal neighbour
+  /// counts, the work of a pass (balanced_range).
+  std::pair<std::size_t, std::size_t> rows_of(int thread, int threads, std::size_t n) const {
+    return balanced_range(n, thread, threads,
+                          [this](std::size_t i) { return std::uint64_t{offset[i]} + lower_offset[i] + i; });
   }
   /// Calls f(PairView) for every neighbour of i, in ascending j.
   template <class F>

@@ -12,6 +12,8 @@
 // the pressure part stays paired with the plain continuity equation (sim/solver.cpp). This term
 // computes B_i at each force evaluation and the momentum sweep reads it. The momentum pair stays
 // antisymmetric, so linear momentum is still conserved exactly.
+#include <omp.h>
+
 #include <Eigen/Eigenvalues>
 
 #include "sim/terms/term.hpp"
@@ -105,8 +107,11 @@ class Elasticity final : public Term<D> {
     // Over the owned particles: a ghost's neighbours are not all here (its owner's B_i is copied).
     const std::size_t n = p.owned();
     p.gradient_correction.resize(p.size());
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
-    for (std::size_t i = 0; i < n; ++i) p.gradient_correction[i] = gradient_correction(p, nl, i);
+#pragma omp parallel if (n >= kMinParallelParticles)
+    {
+      const auto [first, last] = nl.rows_of(omp_get_thread_num(), omp_get_num_threads(), n);
+      for (std::size_t i = first; i < last; ++i) p.gradient_correction[i] = gradient_correction(p, nl, i);
+    }
   }
   /// The pair function of the rates pass (terms/pair_pass.hpp): the velocity gradient and, in its
   /// store, S += dt dS/dt. No pair function of that pass reads another particle's S, so S_i is

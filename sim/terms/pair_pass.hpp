@@ -62,9 +62,9 @@ void gather(const NeighborList<D>& pairs, Particles<D>& p, std::size_t n, std::i
   const Particles<D>& in = p;
 #pragma omp parallel if (n >= kMinParallelParticles)
   {
-    // One contiguous range of rows a thread, as schedule(static) splits them.
+    // One contiguous range of rows a thread, of about equal neighbour counts.
     const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
-    const std::size_t first = n * thread / threads, last = n * (thread + 1) / threads;
+    const auto [first, last] = pairs.rows_of(thread, threads, n);
     std::tuple<Terms...> mine(terms...);
     (begin_rows<D>(std::get<K>(mine), pairs, thread, first, last, in), ...);
     for (std::size_t b = first; b < last; b += kRowBlock) {
