@@ -10,6 +10,12 @@ target_compile_definitions(sphfrac_sim PUBLIC SPDLOG_FMT_EXTERNAL)
 # sim/parallel/{communicator,partition,frame_file}.cpp, hence PRIVATE.
 target_link_libraries(sphfrac_sim PRIVATE MPI::MPI_C trilinos_zoltan)
 target_include_directories(sphfrac_sim SYSTEM PRIVATE ${Zoltan_INCLUDE_DIRS})
+# The pair filter's kernel loop (Kernel::w_and_dw_over_r_of_squares) selects between computed
+# values; GCC turns the selects into vector code only where it may evaluate both sides and assume
+# the default rounding, which -ftrapping-math (GCC's default) and -frounding-math (from CGAL's
+# interface, which the library links) forbid. Neither changes a value in this file: it includes no
+# CGAL, runs in the default rounding mode and reads no floating-point exception flag.
+set_source_files_properties(neighbor/cell_list.cpp PROPERTIES COMPILE_OPTIONS "-fno-rounding-math;-fno-trapping-math")
 
 # The commit goes into every output file so results can be traced (sim/build_id.cmake, at every
 # build). A native build rounds differently (FMA): its files and restart data say so ("+native"),

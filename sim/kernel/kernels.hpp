@@ -126,6 +126,33 @@ struct Kernel {
     w = norm_ * 0.25 * t * t * t;
     dw_over_r = norm_ * inv_h_ * (-0.75 * t * t) / r;
   }
+  /// w_and_dw_over_r() of n pairs from their squared distances, which w holds on entry: the same
+  /// bits, with the branches as selects so that the loop runs in the vector units (the neighbour
+  /// search evaluates it for every pair of every step).
+  void w_and_dw_over_r_of_squares(double* w, double* dw_over_r, std::size_t n) const {
+    const double norm = norm_, inv_h = inv_h_;
+    if (kind == Kind::wendland_c2) {
+      const double c = -5.0 * norm * inv_h * inv_h;  // the scalar form's first three factors
+      for (std::size_t k = 0; k < n; ++k) {
+        const double r = std::sqrt(w[k]), q = r * inv_h;
+        const double t = 1.0 - 0.5 * q, t3 = t * t * t;
+        const double w_in = norm * t3 * t * (2.0 * q + 1.0), dw_in = c * t3;
+        const bool inside = q < 2.0;
+        w[k] = inside ? w_in : 0.0;
+        dw_over_r[k] = inside ? dw_in : 0.0;
+      }
+      return;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const double r = std::sqrt(w[k]), q = r * inv_h;
+      const double t = 2.0 - q;
+      const double w_in = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q), w_out = norm * 0.25 * t * t * t;
+      const double dw_in = norm * inv_h * inv_h * (-3.0 + 2.25 * q),
+                   dw_out = norm * inv_h * (-0.75 * t * t) / r;
+      w[k] = q >= 2.0 ? 0.0 : q < 1.0 ? w_in : w_out;
+      dw_over_r[k] = q >= 2.0 ? 0.0 : q < 1.0 ? dw_in : dw_out;
+    }
+  }
 
  private:
   double norm_ = 0.0, inv_h_ = 0.0;

@@ -10,6 +10,9 @@
 namespace sim {
 namespace {
 
+/// Rows whose kernel values fill_pairs evaluates in one vector loop (about 830 pairs, 13 KB, in 2D).
+constexpr std::size_t kFillBlock = 64;
+
 template <int D>
 void resize_pairs(NeighborList<D>& out, std::size_t n) {
   fit(out.j, n);
@@ -264,18 +267,24 @@ void fill_pairs_impl(const std::vector<Vec<D>>& x, const Kernel<D>& kernel, cons
   {
     const auto [first, last] =
         balanced_rows(candidates.offset.data(), n, omp_get_thread_num(), omp_get_num_threads());
-    for (std::size_t i = first; i < last; ++i) {
-      std::size_t k = out.offset[i];
-      for (std::uint32_t c = candidates.offset[i]; c < candidates.offset[i + 1]; ++c) {
-        const std::uint32_t j = candidates.j[c];
-        const Vec<D> d = separation(i, j);
-        const double r2 = d.squaredNorm();
-        if (r2 < support2) {
-          pair_j[k] = j;
-          local_kernel.w_and_dw_over_r(std::sqrt(r2), pair_w[k], pair_dw[k]);
-          ++k;
+    // A block of rows at a time: their pairs and squared distances, then their kernel values from
+    // those in one loop over contiguous pairs, still in the L1 cache, that runs in vector registers.
+    for (std::size_t b = first; b < last; b += kFillBlock) {
+      const std::size_t e = std::min<std::size_t>(last, b + kFillBlock);
+      for (std::size_t i = b; i < e; ++i) {
+        std::size_t k = out.offset[i];
+        for (std::uint32_t c = candidates.offset[i]; c < candidates.offset[i + 1]; ++c) {
+          const std::uint32_t j = candidates.j[c];
+          const double r2 = separation(i, j).squaredNorm();
+          if (r2 < support2) {
+            pair_j[k] = j;
+            pair_w[k] = r2;
+            ++k;
+          }
         }
       }
+      local_kernel.w_and_dw_over_r_of_squares(pair_w + out.offset[b], pair_dw + out.offset[b],
+                                              out.offset[e] - out.offset[b]);
     }
   }
   build_transpose(out, candidates.by_key);

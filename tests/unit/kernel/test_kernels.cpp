@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include "sim/kernel/kernels.hpp"
 #include "tests/support/tolerance.hpp"
@@ -36,7 +39,8 @@ void check_lattice_moments(const char* name, double hfac) {
         }
   }
   // Lattice sums: at h = 1.5 dx both kernels reproduce 1 and the identity within 1.5 % on a square
-  // lattice (Wendland C2: 0.3 % moments, 0.5 % sum; at 1.3 dx it is 2.6 % short, which is why 1.5 is the default).
+  // lattice (Wendland C2: 0.3 % moments, 0.5 % sum; at 1.3 dx it is 2.6 % short, which is why 1.5 is the
+  // default).
   const double tol = std::string(name) == "wendland_c2" ? 6e-3 : 1.5e-2;
   EXPECT_REL("sum V W", sum_w, 1.0, tol) << name << " D=" << D;
   for (int a = 0; a < D; ++a)
@@ -70,6 +74,31 @@ TEST(Kernel, PairEvaluationMatchesTheSeparateOnes) {
       EXPECT_NEAR(w, k.w(r), 1e-13 * k.w(0)) << name << " r=" << r;
       EXPECT_NEAR(g, k.dw(r) / r, 1e-12 * std::abs(k.dw(0.7) / 0.7)) << name << " r=" << r;
     }
+  }
+}
+
+TEST(Kernel, ValuesFromSquaresAreThePairEvaluationBitForBit) {
+  // The neighbour search's loop over a block of pairs (from r^2, the branches as selects) against
+  // w_and_dw_over_r pair by pair: r = 0, the cubic spline's joint q = 1, just inside and at the
+  // support (q = 2 gives 0), and a sweep. (The search's own build of it, vectorised, is compared
+  // with this function in CellList.HalfListShowsEveryParticleAllItsNeighbours*.)
+  const double h = 0.7;
+  std::vector<double> r = {0.0, h, std::nextafter(h, 0.0), std::nextafter(2 * h, 0.0), 2 * h};
+  for (double x = 0.013; x < 2 * h; x += 0.021) r.push_back(x);
+  for (const char* name : {"wendland_c2", "cubic_spline"}) {
+    const auto k = sim::Kernel<2>::make(name, h);
+    std::vector<double> w(r.size()), dw(r.size());
+    for (std::size_t q = 0; q < r.size(); ++q) w[q] = r[q] * r[q];
+    k.w_and_dw_over_r_of_squares(w.data(), dw.data(), w.size());
+    for (std::size_t q = 0; q < r.size(); ++q) {
+      double w1, dw1;
+      k.w_and_dw_over_r(std::sqrt(r[q] * r[q]), w1, dw1);
+      EXPECT_EQ(std::memcmp(&w[q], &w1, sizeof(double)), 0) << name << " r=" << r[q];
+      EXPECT_EQ(std::memcmp(&dw[q], &dw1, sizeof(double)), 0) << name << " r=" << r[q];
+    }
+    EXPECT_EQ(w[4], 0.0) << name << ": r = 2h is outside";
+    EXPECT_EQ(dw[4], 0.0) << name;
+    EXPECT_GT(w[3], 0.0) << name << ": just inside";
   }
 }
 
