@@ -13,8 +13,10 @@ target_include_directories(sphfrac_sim SYSTEM PRIVATE ${Zoltan_INCLUDE_DIRS})
 # The pair filter's kernel loop (Kernel::w_and_dw_over_r_of_squares) selects between computed
 # values; GCC turns the selects into vector code only where it may evaluate both sides and assume
 # the default rounding, which -ftrapping-math (GCC's default) and -frounding-math (from CGAL's
-# interface, which the library links) forbid. Neither changes a value in this file: it includes no
-# CGAL, runs in the default rounding mode and reads no floating-point exception flag.
+# interface, which the library links) forbid. The two flags also let GCC inline std::round (in
+# PeriodicBox::wrap) and std::floor (the cell index) as SSE2 sequences, exact as the library's.
+# Neither changes a value in this file: it includes no CGAL, runs in the default rounding mode and
+# reads no floating-point exception flag.
 set_source_files_properties(neighbor/cell_list.cpp PROPERTIES COMPILE_OPTIONS "-fno-rounding-math;-fno-trapping-math")
 
 # The commit goes into every output file so results can be traced (sim/build_id.cmake, at every

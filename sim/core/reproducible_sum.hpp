@@ -8,8 +8,6 @@
 // T1 + T2 rounded once, is the same everywhere; it is Sum x to about 2^-50 of n max|x|.
 // An exact long accumulator (Kulisch) cost 40 instructions a value here, 5 % of a paper disc
 // step for the time series; this costs about 9 flops a value, and vectorises.
-#include <omp.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -23,9 +21,11 @@
 namespace sim {
 
 /// The sums over i < n of x[i * K + k], k < K (K series stored interleaved), on this process, and
-/// over all processes through `r` (collective: four reductions a series). The values are read on
-/// the calling thread's team when n is large (the parts' sums are exact, so any split gives the
-/// same bits), and each series' two passes read all K at once.
+/// over all processes through `r`. Collective: every process makes the same calls (one count, then
+/// one maximum and one or two sums a series, all decided by global values), so it is called by one
+/// thread, outside any parallel region. Its two passes over the values each read all K series at
+/// once, on the threads when n is large (the parts' sums are exact, so any split gives the same
+/// bits).
 template <std::size_t K>
 std::array<double, K> reproducible_sums(const double* x, std::size_t n,
                                         const Reduction& r = Reduction::alone()) {
@@ -49,9 +49,9 @@ std::array<double, K> reproducible_sums(const double* x, std::size_t n,
   std::array<double, K> s1{}, s2{};
   std::array<bool, K> plain{};
   bool any_grid = false;
+  const double count = r.sum(static_cast<double>(n));
   for (std::size_t k = 0; k < K; ++k) {
     m[k] = r.max(not_finite[k] ? std::numeric_limits<double>::infinity() : m[k]);
-    const double count = r.sum(static_cast<double>(n));
     if (m[k] == 0) continue;  // total[k] = 0
     int em = 0, en = 0;
     std::frexp(m[k], &em);   // m < 2^em

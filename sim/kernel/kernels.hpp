@@ -111,50 +111,54 @@ struct Kernel {
       w = dw_over_r = 0.0;
       return;
     }
-    if (kind == Kind::wendland_c2) {
-      const double t = 1.0 - 0.5 * q, t3 = t * t * t;
-      w = norm_ * t3 * t * (2.0 * q + 1.0);
-      dw_over_r = -5.0 * norm_ * inv_h_ * inv_h_ * t3;
-      return;
-    }
-    if (q < 1.0) {
-      w = norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-      dw_over_r = norm_ * inv_h_ * inv_h_ * (-3.0 + 2.25 * q);
-      return;
-    }
-    const double t = 2.0 - q;
-    w = norm_ * 0.25 * t * t * t;
-    dw_over_r = norm_ * inv_h_ * (-0.75 * t * t) / r;
+    if (kind == Kind::wendland_c2)
+      wendland(q, norm_, inv_h_, w, dw_over_r);
+    else if (q < 1.0)
+      cubic_inner(q, norm_, inv_h_, w, dw_over_r);
+    else
+      cubic_outer(q, r, norm_, inv_h_, w, dw_over_r);
   }
   /// w_and_dw_over_r() of n pairs from their squared distances, which w holds on entry: the same
   /// bits, with the branches as selects so that the loop runs in the vector units (the neighbour
-  /// search evaluates it for every pair of every step).
+  /// search evaluates it for every pair of every step). The constants are taken into locals: a
+  /// store into w could otherwise alias them.
   void w_and_dw_over_r_of_squares(double* w, double* dw_over_r, std::size_t n) const {
     const double norm = norm_, inv_h = inv_h_;
-    if (kind == Kind::wendland_c2) {
-      const double c = -5.0 * norm * inv_h * inv_h;  // the scalar form's first three factors
-      for (std::size_t k = 0; k < n; ++k) {
-        const double r = std::sqrt(w[k]), q = r * inv_h;
-        const double t = 1.0 - 0.5 * q, t3 = t * t * t;
-        const double w_in = norm * t3 * t * (2.0 * q + 1.0), dw_in = c * t3;
-        const bool inside = q < 2.0;
-        w[k] = inside ? w_in : 0.0;
-        dw_over_r[k] = inside ? dw_in : 0.0;
-      }
-      return;
-    }
     for (std::size_t k = 0; k < n; ++k) {
       const double r = std::sqrt(w[k]), q = r * inv_h;
-      const double t = 2.0 - q;
-      const double w_in = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q), w_out = norm * 0.25 * t * t * t;
-      const double dw_in = norm * inv_h * inv_h * (-3.0 + 2.25 * q),
-                   dw_out = norm * inv_h * (-0.75 * t * t) / r;
-      w[k] = q >= 2.0 ? 0.0 : q < 1.0 ? w_in : w_out;
-      dw_over_r[k] = q >= 2.0 ? 0.0 : q < 1.0 ? dw_in : dw_out;
+      double w_in, dw_in, w_out = 0, dw_out = 0;
+      if (kind == Kind::wendland_c2) {  // the same each pair: GCC takes it out of the loop
+        wendland(q, norm, inv_h, w_in, dw_in);
+      } else {
+        cubic_inner(q, norm, inv_h, w_in, dw_in);
+        cubic_outer(q, r, norm, inv_h, w_out, dw_out);
+        const bool inner = q < 1.0;
+        w_in = inner ? w_in : w_out;
+        dw_in = inner ? dw_in : dw_out;
+      }
+      const bool outside = q >= 2.0;  // not q < 2: a NaN stays NaN, as in w_and_dw_over_r
+      w[k] = outside ? 0.0 : w_in;
+      dw_over_r[k] = outside ? 0.0 : dw_in;
     }
   }
 
  private:
+  // Each branch's formula once, for the pair evaluation and its block form.
+  static void wendland(double q, double norm, double inv_h, double& w, double& dw_over_r) {
+    const double t = 1.0 - 0.5 * q, t3 = t * t * t;
+    w = norm * t3 * t * (2.0 * q + 1.0);
+    dw_over_r = -5.0 * norm * inv_h * inv_h * t3;
+  }
+  /// q < 1; the 1/r cancels (no division, finite at r = 0).
+  static void cubic_inner(double q, double norm, double inv_h, double& w, double& dw_over_r) {
+    w = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    dw_over_r = norm * inv_h * inv_h * (-3.0 + 2.25 * q);
+  }
+  static void cubic_outer(double q, double r, double norm, double inv_h, double& w, double& dw_over_r) {
+    const double t = 2.0 - q;
+    w = norm * 0.25 * t * t * t;
+    dw_over_r = norm * inv_h * (-0.75 * t * t) / r;
+  }
   double norm_ = 0.0, inv_h_ = 0.0;
 };
 

@@ -40,7 +40,7 @@ void build_transpose(NeighborList<D>& out, const std::vector<std::uint32_t>& row
   {
     const std::size_t b = static_cast<std::size_t>(omp_get_thread_num()),
                       used = static_cast<std::size_t>(omp_get_num_threads());
-    // Blocks of about equal pair counts (balanced_rows), in the order the rows are visited.
+    // Blocks of about equal pair counts (balanced_rows); in id order (ghosts), of equal row counts.
     const bool reordered = !row_order.empty();
     auto row = [&](std::size_t pos) -> std::size_t { return reordered ? row_order[pos] : pos; };
     const auto [lo, hi] =

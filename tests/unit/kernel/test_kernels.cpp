@@ -80,10 +80,10 @@ TEST(Kernel, PairEvaluationMatchesTheSeparateOnes) {
 TEST(Kernel, ValuesFromSquaresAreThePairEvaluationBitForBit) {
   // The neighbour search's loop over a block of pairs (from r^2, the branches as selects) against
   // w_and_dw_over_r pair by pair: r = 0, the cubic spline's joint q = 1, just inside and at the
-  // support (q = 2 gives 0), and a sweep. (The search's own build of it, vectorised, is compared
-  // with this function in CellList.HalfListShowsEveryParticleAllItsNeighbours*.)
+  // support (q = 2 gives 0), a NaN (NaN out), and a sweep. (The search's own build of it, vectorised, is
+  // compared with this function in CellList.HalfListShowsEveryNeighbourWithItsOwnGeometry.)
   const double h = 0.7;
-  std::vector<double> r = {0.0, h, std::nextafter(h, 0.0), std::nextafter(2 * h, 0.0), 2 * h};
+  std::vector<double> r = {0.0, h, std::nextafter(h, 0.0), std::nextafter(2 * h, 0.0), 2 * h, std::nan("")};
   for (double x = 0.013; x < 2 * h; x += 0.021) r.push_back(x);
   for (const char* name : {"wendland_c2", "cubic_spline"}) {
     const auto k = sim::Kernel<2>::make(name, h);

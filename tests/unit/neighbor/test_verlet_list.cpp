@@ -2,6 +2,7 @@
 // move, searches again only when some particle has moved half the skin relative to the common
 // motion, and never misses a pair.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <random>
 
@@ -20,10 +21,11 @@ void expect_identical(const sim::NeighborList<D>& a, const sim::NeighborList<D>&
 // Random walk of a random cloud, all of it also drifting by `drift` a step: compare with a fresh
 // cell-list search at every step.
 template <int D>
-std::int64_t walk(const sim::PeriodicBox<D>& box, double step, int steps, double drift = 0) {
+std::int64_t walk(const sim::PeriodicBox<D>& box, double step, int steps, double drift = 0,
+                  std::size_t count = 600) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 1), du(-1, 1);
-  std::vector<sim::Vec<D>> x(600);
+  std::vector<sim::Vec<D>> x(count);
   for (auto& p : x)
     for (int a = 0; a < D; ++a) p[a] = u(rng);
   const auto kernel = sim::Kernel<D>::make("wendland_c2", D == 2 ? 0.03 : 0.06);
@@ -58,6 +60,29 @@ TEST(VerletList, SameAsCellListAcrossPeriodicBoundaries) {
 }
 
 TEST(VerletList, SameAsCellList3D) { walk<3>({}, 0.004, 20); }
+
+TEST(VerletList, SameAsCellListAndSearchedAsOftenOnThreads) {
+  // 2,000 particles, above the threads' threshold: the rebuild rule's loops and the filter's passes
+  // run on the threads (cut by candidates); the lists and the decisions are those of one thread.
+  std::vector<std::int64_t> searches;
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    searches.push_back(walk<2>({}, 0.002, 30, 0.0, 2000));
+    if (::testing::Test::HasFatalFailure()) break;
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_GT(searches[0], 1);
+  EXPECT_EQ(searches, std::vector<std::int64_t>(searches.size(), searches[0]));
+}
+
+TEST(VerletList, NoParticlesAreSearchedEveryTime) {
+  sim::VerletList<2> verlet;
+  sim::NeighborList<2> list;
+  const std::vector<sim::Vec<2>> none;
+  for (int s = 0; s < 3; ++s) verlet.build(none, sim::Kernel<2>::make("wendland_c2", 0.03), list);
+  EXPECT_EQ(verlet.searches(), 3);
+  EXPECT_EQ(list.particles(), 0u);
+}
 
 TEST(VerletList, StillParticlesAreSearchedOnce) { EXPECT_EQ(walk<2>({}, 0.0, 10), 1); }
 

@@ -73,8 +73,8 @@ TEST(PairPass, FusedForcesEqualOneWalkPerTermBitForBit) {
 // Viscosity forms each Pi_ij once, at the pair's lower index, and finds it again in a short ring
 // from the other side (terms/artificial_viscosity.hpp), or, where the ring would be long, in an
 // array by pair formed before the pass: every visit must see the bits of Monaghan's formula formed
-// right there, on one thread and on two (where the second thread forms the rows before its own
-// that it reaches back to).
+// right there, on one thread, two and three (where a thread forms the rows before its own that it
+// reaches back to; the threads' rows are cut by neighbour count, sim/core/balanced_range.hpp).
 void expect_viscosity_is_pi_formed_at_every_visit(const sim::Solver<2>& solver, const sim::Scene& scene,
                                                   bool formed_before_pass) {
   sim::Particles<2> p = solver.particles();
@@ -100,7 +100,7 @@ void expect_viscosity_is_pi_formed_at_every_visit(const sim::Solver<2>& solver, 
     });
   EXPECT_GT(approaching, n / 4);
   sim::StepContext<2> ctx{p, pairs, solver.setup().kernel, solver.setup().materials, scene.spacing, 0, 0};
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     const sim::ScopedThreads scoped(threads);
     sim::ArtificialViscosity<2> viscosity(cfg, scene.time.cfl);
     viscosity.prepare(ctx);
