@@ -68,10 +68,19 @@ class Damage final : public Term<D> {
 
   void finish(StepContext<D>& c) override {
     auto& p = c.p;
-    const std::size_t n = p.size();
+    const std::size_t n = p.size(), owned = p.owned();
+    // The volume-weighted mean damage of this state, for the time series (reproducible sums: the
+    // same answer on any thread or process count), from V_i and V_i D_i, interleaved, filled in the
+    // rates' loop. Derived here, so a rollback or a restart needs nothing kept.
+    auto& volumes = c.sum_scratch();
+    fit(volumes, 2 * owned);
     double rate_max = 0;
 #pragma omp parallel for schedule(static) if (n >= kMinParallelParticles) reduction(max : rate_max)
     for (std::size_t i = 0; i < n; ++i) {
+      if (i < owned) {
+        volumes[2 * i] = p.mass[i] / p.rho[i];
+        volumes[2 * i + 1] = volumes[2 * i] * p.damage[i];
+      }
       const DamageMaterial& dm = mats_[p.material[i]];
       const double eps = p.effective_strain[i];
       double rate = 0;
@@ -87,15 +96,7 @@ class Damage final : public Term<D> {
       rate_max = std::max(rate_max, rate);
     }
     rate_max_ = rate_max;
-    // Volume-weighted mean damage of this state, for the time series (reproducible sums: the same answer
-    // on any thread or process count). Derived here, so a rollback or a restart needs nothing kept.
-    auto& volumes = c.sum_scratch();
-    fit(volumes, 2 * p.owned());  // V_i and V_i D_i, interleaved
-    for (std::size_t i = 0; i < p.owned(); ++i) {
-      volumes[2 * i] = p.mass[i] / p.rho[i];
-      volumes[2 * i + 1] = volumes[2 * i] * p.damage[i];
-    }
-    const auto sums = reproducible_sums<2>(volumes.data(), p.owned(), c.reduce);
+    const auto sums = reproducible_sums<2>(volumes.data(), owned, c.reduce);
     const double volume = sums[0], damaged = sums[1];
     mean_damage_ = volume > 0 ? damaged / volume : 0;
     ++this->sweeps;

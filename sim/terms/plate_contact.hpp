@@ -33,16 +33,22 @@ class PlateContact final : public Term<D> {
 
   void finish(StepContext<D>& c) override {
     auto& p = c.p;
-    const std::size_t n = p.size();
+    const std::size_t n = p.size(), owned = p.owned();
     // Each particle's normal force and power, interleaved; the sums below run over them.
     auto& fp = c.sum_scratch();
     fit(fp, 2 * n);
     double* force = fp.data();
     double* power = fp.data() + 1;
     auto& previous = p.plate_force;  // the force at the start of the step, x_n
-#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles)
+    double overlap = 0, min_mass = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) if (n >= kMinParallelParticles) reduction(max        \
+                                                                                    : overlap) \
+    reduction(min                                                                              \
+              : min_mass)
     for (std::size_t i = 0; i < n; ++i) {
+      min_mass = std::min(min_mass, p.mass[i]);
       const double fn = normal_force(p, i);
+      if (i < owned && fn > 0) overlap = std::max(overlap, fn / k_);  // a ghost's is its owner's
       if (fn == 0) {
         force[2 * i] = 0.0;
         power[2 * i] = 0.5 * previous[i].dot(p.v[i]);  // leaving contact during the step
@@ -65,16 +71,14 @@ class PlateContact final : public Term<D> {
       power[2 * i] = 0.5 * (previous[i] + f).dot(p.v[i]);
       previous[i] = f;
     }
-    for (std::size_t i = 0; i < p.owned(); ++i)
-      if (force[2 * i] > 0) totals_.max_overlap = std::max(totals_.max_overlap, force[2 * i] / k_);
+    totals_.max_overlap = std::max(totals_.max_overlap, overlap);
     // The same totals on any thread or process count.
-    const auto totals = reproducible_sums<2>(force, p.owned(), c.reduce);  // force and power interleaved
+    const auto totals = reproducible_sums<2>(force, owned, c.reduce);  // force and power interleaved
     total_force_ = totals[0];
     total_power_ = totals[1];
     totals_.max_overlap = c.reduce.max(totals_.max_overlap);
     if (total_force_ > 0 && !totals_.first_contact) totals_.first_contact = c.time;
-    min_mass_ = std::numeric_limits<double>::infinity();  // none held: no bound from here
-    for (double m : p.mass) min_mass_ = std::min(min_mass_, m);
+    min_mass_ = min_mass;  // infinite with none held: no bound from here
     ++this->sweeps;
   }
   void after_step(const StepContext<D>&, double dt) override { totals_.work += total_power_ * dt; }
