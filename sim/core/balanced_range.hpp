@@ -4,8 +4,10 @@
 // Cut into equal numbers of particles, the paper disc's first thread walked 17 % more instructions
 // than the second (callgrind, 2 threads; docs/performance-notes.md, "Session of 2026-12-25"). A
 // row's sum does not depend on which thread walks it, so the cut changes no bit.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <ranges>
 #include <utility>
 
 namespace sim {
@@ -21,15 +23,10 @@ std::pair<std::size_t, std::size_t> balanced_range(std::size_t n, int thread, in
     if (t <= 0) return 0;
     if (t >= threads) return n;
     const std::uint64_t target = total * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(threads);
-    std::size_t lo = 0, hi = n;  // the first i with before(i) >= target
-    while (lo < hi) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      if (static_cast<std::uint64_t>(before(mid)) < target)
-        lo = mid + 1;
-      else
-        hi = mid;
-    }
-    return lo;
+    // The first i with before(i) >= target.
+    return *std::ranges::partition_point(std::views::iota(std::size_t{0}, n), [&](std::size_t i) {
+      return static_cast<std::uint64_t>(before(i)) < target;
+    });
   };
   return {cut(thread), cut(thread + 1)};
 }

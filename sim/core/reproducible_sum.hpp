@@ -29,24 +29,19 @@ namespace sim {
 template <std::size_t K>
 std::array<double, K> reproducible_sums(const double* x, std::size_t n,
                                         const Reduction& r = Reduction::alone()) {
-  std::array<double, K> m{}, total{};
-  std::array<bool, K> not_finite{};
-  {
-    double mk[K] = {};
-    bool bad[K] = {};
-#pragma omp parallel for schedule(static) reduction(max       \
-                                                    : mk[:K]) \
-    reduction(||                                              \
-              : bad[:K]) if (n >= kMinParallelParticles)
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t k = 0; k < K; ++k) {
-        const double a = std::abs(x[i * K + k]);
-        mk[k] = std::max(mk[k], a);
-        bad[k] = bad[k] || !(a <= std::numeric_limits<double>::max());  // inf or NaN
-      }
-    for (std::size_t k = 0; k < K; ++k) m[k] = mk[k], not_finite[k] = bad[k];
-  }
-  std::array<double, K> s1{}, s2{};
+  double m[K] = {};  // max |x| of each series, then over all processes
+  bool not_finite[K] = {};
+#pragma omp parallel for schedule(static) reduction(max      \
+                                                    : m[:K]) \
+    reduction(||                                             \
+              : not_finite[:K]) if (n >= kMinParallelParticles)
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < K; ++k) {
+      const double a = std::abs(x[i * K + k]);
+      m[k] = std::max(m[k], a);
+      not_finite[k] = not_finite[k] || !(a <= std::numeric_limits<double>::max());  // inf or NaN
+    }
+  std::array<double, K> s1{}, s2{}, total{};
   std::array<bool, K> plain{};
   bool any_grid = false;
   const double count = r.sum(static_cast<double>(n));
