@@ -73,7 +73,8 @@ TEST(ReproducibleSum, CancellationAPlainSumLoses) {
 
 TEST(ReproducibleSum, InterleavedSeriesOnThreadsAreEachSeriesAlone) {
   // Three series of 5,000 (above the threads' threshold): wide exponents, one all zero, and one
-  // with an infinity in it (the plain sum's path), on 1 and 2 threads.
+  // with an infinity in it (the plain sum's path), on 1, 2 and 3 threads, against each series
+  // summed alone on one thread.
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
   std::uniform_int_distribution<int> exponent(-30, 30);
@@ -85,12 +86,14 @@ TEST(ReproducibleSum, InterleavedSeriesOnThreadsAreEachSeriesAlone) {
     x[3 * i + 2] = i == 4321 ? std::numeric_limits<double>::infinity() : mantissa(rng);
     for (int k = 0; k < 3; ++k) series[k].push_back(x[3 * i + k]);
   }
-  for (int threads : {1, 2}) {
+  omp_set_num_threads(1);
+  double alone[3];
+  for (int k = 0; k < 3; ++k) alone[k] = rsum(series[k]);
+  for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     const auto sums = sim::reproducible_sums<3>(x.data(), n);
     for (int k = 0; k < 3; ++k) {
-      const double alone = rsum(series[k]);
-      EXPECT_EQ(std::memcmp(&sums[k], &alone, sizeof(double)), 0)
+      EXPECT_EQ(std::memcmp(&sums[k], &alone[k], sizeof(double)), 0)
           << "series " << k << ", threads " << threads;
     }
     EXPECT_TRUE(std::isinf(sums[2]));

@@ -1,7 +1,7 @@
 // The cell list finds exactly the brute-force neighbours in the same order, with the same pair
 // data, also across periodic boundaries and with fewer than three cells on a periodic axis. Its
 // half list shows every particle all its neighbours, ascending, with the i -> j geometry bit for
-// bit, and the transpose does not depend on the thread count.
+// bit, and the list and its transpose do not depend on the thread count.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -124,7 +124,7 @@ TEST(CellList, HalfListShowsEveryNeighbourWithItsOwnGeometry) {
   expect_full_view<3>(y, sim::Kernel<3>::make("wendland_c2", 0.07), {});
 }
 
-TEST(CellList, TransposeIsTheSameOnOneAndTwoThreads) {
+TEST(CellList, ListAndTransposeAreTheSameOnOneAndTwoThreads) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<sim::Vec<2>> x(5000);  // above kMinParallelParticles: the transpose runs in blocks
@@ -138,6 +138,11 @@ TEST(CellList, TransposeIsTheSameOnOneAndTwoThreads) {
   sim::CellList<2>().build(x, k, two);
   omp_set_num_threads(before);
   ASSERT_GT(one.j.size(), 5 * x.size());  // about 12 pairs a particle
+  // The rows too: the filter's passes are cut by candidates, its kernel loop runs by blocks.
+  EXPECT_EQ(one.offset, two.offset);
+  EXPECT_EQ(one.j, two.j);
+  EXPECT_EQ(one.w, two.w);
+  EXPECT_EQ(one.dw_over_r, two.dw_over_r);
   EXPECT_EQ(one.lower_offset, two.lower_offset);
   EXPECT_EQ(one.lower_i, two.lower_i);
   EXPECT_EQ(one.lower_pair, two.lower_pair);
