@@ -5,6 +5,7 @@
 // with f_ij = W(r_ij) / W(dx), dx the initial spacing. Only the in-plane block acts in 2D.
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <variant>
 
 #include "sim/core/spectral2.hpp"
 #include "sim/scene/scene.hpp"
@@ -43,10 +44,26 @@ class ArtificialStress final : public Term<D> {
       p.R[i] = artificial_stress_tensor<D>(p.stress[i], p.rho[i], cfg_.epsilon);
     ++this->sweeps;
   }
-  /// The pair function of the forces pass (terms/pair_pass.hpp).
+  /// f^n in the usual n = 4: two squarings, no pow().
+  struct Quartic {
+    double operator()(double f) const {
+      const double f2 = f * f;
+      return f2 * f2;
+    }
+  };
+  /// f^n for any other n.
+  struct Power {
+    double n;
+    double operator()(double f) const { return std::pow(f, n); }
+  };
+  /// The pair function of the forces pass (terms/pair_pass.hpp), one type per form of f^n: the
+  /// form is chosen once per pass (pair() returns a variant, compose() visits it). A test of n in
+  /// every visit kept the whole pass from being scheduled as one loop: the paper disc's step took
+  /// 4.3 % more instructions (docs/performance-notes.md, "Session of 2026-12-25 (second)").
+  template <class Exponent>
   struct Pair {
     double w_dx;  ///< W(dx)
-    double n;     ///< exponent of f_ij
+    Exponent power;
     struct Sum {
       Vec<D> acc = Vec<D>::Zero();
     };
@@ -56,16 +73,12 @@ class ArtificialStress final : public Term<D> {
       sum.acc += p.mass[q.j] * f * ((p.R[i] + p.R[q.j]) * q.grad_w);
     }
     void store(Particles<D>& p, std::size_t i, const Sum& sum) const { p.a[i] += sum.acc; }
-    /// f^n; the usual n = 4 without pow().
-    double power(double f) const {
-      if (n == 4.0) {
-        const double f2 = f * f;
-        return f2 * f2;
-      }
-      return std::pow(f, n);
-    }
   };
-  Pair pair(StepContext<D>& c) const { return {c.kernel.w(c.dx), cfg_.n}; }
+  std::variant<Pair<Quartic>, Pair<Power>> pair(StepContext<D>& c) const {
+    const double w_dx = c.kernel.w(c.dx);
+    if (cfg_.n == 4.0) return Pair<Quartic>{w_dx, {}};
+    return Pair<Power>{w_dx, {cfg_.n}};
+  }
 
  private:
   ArtificialStressConfig cfg_;

@@ -24,6 +24,7 @@
 #include <optional>
 #include <tuple>
 #include <utility>
+#include <variant>
 
 #include "sim/core/types.hpp"
 #include "sim/neighbor/neighbor_list.hpp"
@@ -105,6 +106,14 @@ void compose(F&& f, std::tuple<Chosen...> chosen, const std::optional<T>& next,
     compose(f, std::tuple_cat(chosen, std::tuple<T>(*next)), rest...);
   else
     compose(f, chosen, rest...);
+}
+/// A term whose pair function has several forms the scene chooses between (a variant, e.g. artificial
+/// stress's f^n): each form is its own instantiation too, chosen here, once per pass.
+template <class F, class... Chosen, class... Forms, class... Rest>
+void compose(F&& f, std::tuple<Chosen...> chosen, const std::optional<std::variant<Forms...>>& next,
+             const std::optional<Rest>&... rest) {
+  if (!next) return compose(f, chosen, rest...);
+  std::visit([&](const auto& form) { compose(f, std::tuple_cat(chosen, std::tuple(form)), rest...); }, *next);
 }
 
 }  // namespace sim

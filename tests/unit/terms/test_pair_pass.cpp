@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
+#include <tuple>
+#include <variant>
 
 #include "sim/build.hpp"
 #include "sim/core/thread_tuner.hpp"
@@ -46,7 +49,9 @@ TEST(PairPass, FusedForcesEqualOneWalkPerTermBitForBit) {
 
   viscosity.prepare(ctx);
   auto viscous = viscosity.pair(ctx);
-  auto tensile = stress.pair(ctx);
+  ASSERT_EQ(d.scene.artificial_stress.n, 4.0);  // the paper's n, two squarings (the Quartic form)
+  auto tensile =
+      std::get<sim::ArtificialStress<2>::Pair<sim::ArtificialStress<2>::Quartic>>(stress.pair(ctx));
   sim::gather<2>(pairs, p, n, momentum, viscous, tensile);
   const auto fused = p.a;
 
@@ -68,6 +73,46 @@ TEST(PairPass, FusedForcesEqualOneWalkPerTermBitForBit) {
     scale += p.mass[i] * fused[i].norm();
   }
   EXPECT_LT(total.norm(), 1e-12 * scale);
+}
+
+// Artificial stress's pair function has one form per kind of exponent, chosen once per pass: two
+// squarings for the usual n = 4, pow() for any other. Either form is the term's formula
+// m_j f^n (R_i + R_j) grad_i W_ij, f = W(r) / W(dx), summed over every visit (against pow(f, n): exact
+// for n = 3, within the squarings' rounding for n = 4); and compose() walks the form it holds.
+TEST(PairPass, ArtificialStressIsItsFormulaForEveryExponent) {
+  DiscInImpact d;
+  for (const double exponent : {4.0, 3.0}) {
+    sim::Particles<2> p = d.solver->particles();
+    const auto& pairs = d.solver->pairs();
+    const std::size_t n = p.size();
+    sim::StepContext<2> ctx{p, pairs, d.solver->setup().kernel, d.solver->setup().materials, d.scene.spacing,
+                            0, 0};
+    sim::ArtificialStressConfig cfg = d.scene.artificial_stress;
+    cfg.n = exponent;
+    sim::ArtificialStress<2> stress(cfg);
+    stress.prepare(ctx);
+    const auto form = stress.pair(ctx);
+    EXPECT_EQ(form.index(), exponent == 4.0 ? 0u : 1u) << "n = " << exponent;
+    const double w_dx = d.solver->setup().kernel.w(d.scene.spacing);
+    std::vector<sim::Vec<2>> want(n, sim::Vec<2>::Zero());
+    double largest = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      pairs.for_each_neighbor(i, [&](const sim::PairView<2>& q) {
+        want[i] += p.mass[q.j] * std::pow(q.w / w_dx, exponent) * ((p.R[i] + p.R[q.j]) * q.grad_w);
+      });
+      largest = std::max(largest, want[i].norm());
+    }
+    ASSERT_GT(largest, 0);
+    for (auto& a : p.a) a.setZero();
+    sim::compose([&](const auto&... pair) { sim::gather<2>(pairs, p, n, pair...); }, std::tuple<>(),
+                 std::optional(form));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (exponent == 3.0)
+        ASSERT_EQ(p.a[i], want[i]) << "particle " << i;
+      else
+        ASSERT_LE((p.a[i] - want[i]).norm(), 1e-14 * largest) << "particle " << i;
+    }
+  }
 }
 
 // Viscosity forms each Pi_ij once, at the pair's lower index, and finds it again in a short ring
