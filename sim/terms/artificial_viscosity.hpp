@@ -108,10 +108,15 @@ class ArtificialViscosity final : public Term<D> {
     }
     void before_rows(const Particles<D>& p, std::size_t b, std::size_t e) {
       if (formed) return;
+      // On a local copy: a store into the ring (doubles) could otherwise alias this object's
+      // doubles (h, alpha, beta, mu_max), which the compiler then loaded and stored again for
+      // every pair.
+      Pair local = *this;
       for (std::size_t i = b; i < e; ++i)
-        pairs->for_each_row_pair(
+        local.pairs->for_each_row_pair(
             i, [&](std::uint32_t j, std::uint32_t k, const Vec<D>& dx)
-                   __attribute__((always_inline)) { ring[k & mask] = form(p, i, j, dx); });
+                   __attribute__((always_inline)) { local.ring[k & local.mask] = local.form(p, i, j, dx); });
+      mu_max = local.mu_max;
     }
     void end(int thread) { term->mu_max_of_thread_.at(static_cast<std::size_t>(thread)) = mu_max; }
     [[gnu::always_inline]] void add(const Particles<D>& p, std::size_t, const PairView<D>& q,
