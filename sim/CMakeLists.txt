@@ -20,9 +20,10 @@ target_include_directories(sphfrac_sim SYSTEM PRIVATE ${Zoltan_INCLUDE_DIRS})
 set_source_files_properties(neighbor/cell_list.cpp PROPERTIES COMPILE_OPTIONS "-fno-rounding-math;-fno-trapping-math")
 # solver.cpp instantiates every pass of the 2D and the 3D solver; with GCC's default limit on how
 # much inlining may grow one file (40 %), the last instantiations lose their Eigen operators to
-# out-of-line calls, one a visit (the 3D forces pass took 9 % more instructions once artificial
+# out-of-line calls, one a visit (the 3D sphere's step took 9 % more instructions once artificial
 # stress came in two forms). Inlining changes no value in the portable build (no fused multiply-add).
-set_source_files_properties(solver.cpp PROPERTIES COMPILE_OPTIONS "--param=inline-unit-growth=100")
+# A GCC parameter: clang (the fuzz build) has none such and would warn.
+set_source_files_properties(solver.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:--param=inline-unit-growth=100>")
 
 # The commit goes into every output file so results can be traced (sim/build_id.cmake, at every
 # build). A native build rounds differently (FMA): its files and restart data say so ("+native"),
